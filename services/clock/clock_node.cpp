@@ -47,7 +47,7 @@ class ClockNode {
         control_(rt_.participant()),
         progress_in_(rt_.participant()) {
     for (std::size_t i = 0; i < expected_.size(); ++i) by_name_.emplace(expected_[i].name, i);
-    rt_.waitset().attach(progress_in_);
+    rt_.step_on(progress_in_);
     rt_.watch_peers(progress_in_);
     progress_samples_.reserve(64);
     tick_.final_tick = ticks_total_ - 1;
@@ -56,28 +56,36 @@ class ClockNode {
   /// Waits for everyone, runs the ticks, stops the run; returns the exit code.
   int run() {
     if (!rt_.announce_ready()) return rt_.exit_code();
-    while (rt_.wait(deadline()) == RunState::running) {
-      take_progress();
-      const auto now = SteadyClock::now();
-      if (phase_ == Phase::waiting && std::all_of(seen_.begin(), seen_.end(), [](bool s) { return s; })) {
-        phase_ = Phase::grace;
-        start_at_ = now + kStartGrace;
-      }
-      if (phase_ == Phase::grace && now >= start_at_) start(now);
-      if (phase_ == Phase::running) {
-        release(now);
-        print_progress(now, false);
-        if (finished(now)) {
-          stop();
-          break;
-        }
-      }
-    }
+    const RunState end = rt_.run([this] { return step(); }, [this] { return deadline(); });
+    // The stop must reach everyone: they exit on it, and so do we, after this. Waited for here,
+    // not in the step, which may run on the vendor thread that would take the acknowledgments.
+    if (end == RunState::stopped) control_.wait_for_acknowledgments(kStopAckTimeout);
     return rt_.exit_code();
   }
 
  private:
   enum class Phase { waiting, grace, running };
+
+  /// Takes the progress, starts the run when everyone is ready, releases ticks, stops at the
+  /// end; false once stopped.
+  bool step() {
+    take_progress();
+    const auto now = SteadyClock::now();
+    if (phase_ == Phase::waiting && std::all_of(seen_.begin(), seen_.end(), [](bool s) { return s; })) {
+      phase_ = Phase::grace;
+      start_at_ = now + kStartGrace;
+    }
+    if (phase_ == Phase::grace && now >= start_at_) start(now);
+    if (phase_ == Phase::running) {
+      release(now);
+      print_progress(now, false);
+      if (finished(now)) {
+        stop();
+        return false;
+      }
+    }
+    return true;
+  }
 
   SteadyClock::time_point deadline() const {
     if (phase_ == Phase::grace) return start_at_;
@@ -166,8 +174,6 @@ class ClockNode {
     const double run_s = std::chrono::duration<double>(SteadyClock::now() - wall_start_).count();
     std::fprintf(stderr, "%s: %llu ticks in %.3f s (%.0f ticks/s)\n", rt_.who().c_str(),
                  static_cast<unsigned long long>(ticks_total_), run_s, static_cast<double>(ticks_total_) / run_s);
-    // The stop must reach everyone: they exit on it, and so do we, after this.
-    control_.wait_for_acknowledgments(kStopAckTimeout);
   }
 
   void print_progress(SteadyClock::time_point now, bool force) {

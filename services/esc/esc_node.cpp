@@ -30,7 +30,7 @@ class EscNode {
         samples_(rt_.participant(), dds::EndpointOptions{service::follower_partition(sc_.followers[follower].id)}) {
     rt_.require_matched(commands_, 2);  // our follower and the recorder
     rt_.require_matched(states_, 1);    // the recorder
-    rt_.waitset().attach(samples_);
+    rt_.step_on(samples_);
     rt_.watch_peers(samples_);
     command_.follower_id = state_.follower_id = sc_.followers[follower].id;
     taken_.reserve(16);
@@ -39,11 +39,12 @@ class EscNode {
   /// Steps the controller for every valid sample of its follower until the run stops.
   int run() {
     if (!rt_.announce_ready()) return rt_.exit_code();
-    while (rt_.wait() == RunState::running) {
+    rt_.run([this] {
       taken_.clear();
       samples_.take(taken_);
       for (const dds::DragSample& s : taken_) on_sample(s);
-    }
+      return true;
+    });
     return rt_.exit_code();
   }
 

@@ -98,8 +98,8 @@ class RecorderNode {
     // (reply -> sample -> ESC -> state), so one wake per follower and tick takes every reader
     // instead of one wake per sample (11 a tick with 3 aircraft). A straggler is taken with the
     // next EscState, or by the housekeeping wake (25 ms) at the latest.
-    rt_.waitset().attach(infos_);
-    rt_.waitset().attach(states_);
+    rt_.step_on(infos_);
+    rt_.step_on(states_);
     for (dds::ReaderBase* r : std::initializer_list<dds::ReaderBase*>{&poses_, &samples_, &commands_, &states_, &replies_})
       rt_.watch_peers(*r);
     for (std::size_t m = 0; m < index_.size(); ++m) pose_records_.push_back({0, 0.0, index_.id(m), {}, 0.0});
@@ -113,10 +113,11 @@ class RecorderNode {
   /// Records until the run stops, then writes the rest of the run folder; returns the exit code.
   int run() {
     if (rt_.announce_ready()) {
-      while (rt_.wait() == RunState::running) {
+      rt_.run([this] {
         take_all();
         emit_complete();
-      }
+        return true;
+      });
       take_all();  // whatever came with the stop
     }
     emit_rest();

@@ -44,7 +44,7 @@ class TickIntake {
  public:
   explicit TickIntake(service::ServiceRuntime& rt) : rt_(rt), reader_(rt.participant()), ticks_(rt.scenario().ticks()) {
     samples_.reserve(16);
-    rt.waitset().attach(reader_);
+    rt.step_on(reader_);
     rt.watch_peers(reader_);
   }
 
@@ -189,15 +189,15 @@ class LeaderNode {
   int run() {
     service::ServiceRuntime& rt = link_.runtime();
     if (!rt.announce_ready()) return rt.exit_code();
-    while (rt.wait() == RunState::running) {
+    rt.run([this, &rt] {
       link_.ticks().take();
-      if (next_ >= link_.ticks().released()) continue;
       for (; next_ < link_.ticks().released(); ++next_) {
         const double t = static_cast<double>(next_) * sc_.dt_s;  // as run_scenario computes it
         link_.publish_pose(next_, t, path_->pose_at(t), path_velocity_mps(*path_, t, sc_.dt_s));
       }
-      rt.progress().advance(next_, SteadyClock::now());
-    }
+      rt.progress().set(next_);  // not in the clock's barrier: carried by the repeats only
+      return true;
+    });
     return rt.exit_code();
   }
 
@@ -229,7 +229,7 @@ class FollowerNode {
     rt.require_matched(samples_, 2);   // its ESC and the recorder
     rt.require_matched(requests_, 1);  // a wake-field shard (the resend covers which one)
     for (dds::ReaderBase* r : {static_cast<dds::ReaderBase*>(&commands_), static_cast<dds::ReaderBase*>(&replies_)}) {
-      rt.waitset().attach(*r);
+      rt.step_on(*r);
       rt.watch_peers(*r);
     }
     request_.follower_id = spec_.id;
@@ -242,17 +242,7 @@ class FollowerNode {
   int run() {
     service::ServiceRuntime& rt = link_.runtime();
     if (!rt.announce_ready()) return rt.exit_code();
-    while (rt.wait(deadline()) == RunState::running) {
-      link_.ticks().take();
-      take_commands();
-      take_replies();
-      const auto now = SteadyClock::now();
-      if (awaiting_reply_) on_reply_timer(now);
-      // Wall clock: more than one tick behind, fly through the missed ones and ask only at the newest.
-      if (wall_ && !awaiting_reply_)
-        while (next_ + 1 < link_.ticks().released()) skip_tick(next_, now);
-      while (!awaiting_reply_ && can_begin(next_)) begin_tick(next_, now);
-    }
+    rt.run([this] { return step(); }, [this] { return deadline(); });
     if (late_ticks_ > 0)
       std::fprintf(stderr, "%s: %llu ticks without a drag reply in time or skipped to catch up (no sample)\n", rt.who().c_str(),
                    static_cast<unsigned long long>(late_ticks_));
@@ -260,6 +250,20 @@ class FollowerNode {
   }
 
  private:
+  /// Takes what arrived and computes every tick it can.
+  bool step() {
+    link_.ticks().take();
+    take_commands();
+    take_replies();
+    const auto now = SteadyClock::now();
+    if (awaiting_reply_) on_reply_timer(now);
+    // Wall clock: more than one tick behind, fly through the missed ones and ask only at the newest.
+    if (wall_ && !awaiting_reply_)
+      while (next_ + 1 < link_.ticks().released()) skip_tick(next_);
+    while (!awaiting_reply_ && can_begin(next_)) begin_tick(next_, now);
+    return true;
+  }
+
   SteadyClock::time_point deadline() const {
     if (!awaiting_reply_) return SteadyClock::time_point::max();
     return wall_ ? reply_deadline_ : resend_at_;
@@ -331,7 +335,7 @@ class FollowerNode {
       // Too late for this tick: no sample, so the ESC issues no command and we hold the last one.
       ++late_ticks_;
       awaiting_reply_ = false;
-      link_.runtime().progress().advance(current_ + 1, now);
+      link_.runtime().progress().set(current_ + 1);
     } else if (now >= resend_at_) {
       requests_.write(request_);
       resend_at_ = now + kRequestResend;
@@ -339,12 +343,12 @@ class FollowerNode {
   }
 
   /// Wall clock, behind: tick k without a drag request (no sample; we hold the last command).
-  void skip_tick(std::uint64_t k, SteadyClock::time_point now) {
+  void skip_tick(std::uint64_t k) {
     fly_to(k);
     current_ = k;
     next_ = k + 1;
     ++late_ticks_;
-    link_.runtime().progress().advance(k + 1, now);
+    link_.runtime().progress().set(k + 1);
   }
 
   /// Tick k: fly there, publish the pose, ask for the drag.
@@ -391,7 +395,7 @@ class FollowerNode {
     sample_.delta_cl = reply.delta_cl;
     samples_.write(sample_);
     awaiting_reply_ = false;
-    link_.runtime().progress().advance(current_ + 1, SteadyClock::now());
+    link_.runtime().progress().set(current_ + 1);
   }
 
   const config::Scenario& sc_;

@@ -55,7 +55,7 @@ class WakeNode {
       served_.back().reply.shard = shard;
       rt_.require_matched(served_.back().writer, 2);  // the follower and the recorder
     }
-    rt_.waitset().attach(infos_);
+    rt_.step_on(infos_);
     if (served_.empty()) {
       std::fprintf(stderr, "%s: no follower is served by shard %d of %d; idle\n", rt_.who().c_str(), shard, shards);
       return;
@@ -63,7 +63,7 @@ class WakeNode {
     poses_.emplace(rt_.participant());
     requests_.emplace(rt_.participant());
     for (dds::ReaderBase* r : {static_cast<dds::ReaderBase*>(&*poses_), static_cast<dds::ReaderBase*>(&*requests_)}) {
-      rt_.waitset().attach(*r);
+      rt_.step_on(*r);
       rt_.watch_peers(*r);
     }
     rt_.require_matched(*poses_, static_cast<int>(index_.size()));
@@ -75,9 +75,9 @@ class WakeNode {
   /// Answers requests until the run stops.
   int run() {
     if (!rt_.announce_ready()) return rt_.exit_code();
-    while (rt_.wait() == RunState::running) {
+    rt_.run([this] {
       take_infos();
-      if (served_.empty()) continue;
+      if (served_.empty()) return true;
       pose_samples_.clear();
       poses_->take(pose_samples_);
       for (const dds::Pose& p : pose_samples_) on_pose(p);
@@ -87,7 +87,8 @@ class WakeNode {
       for (Served& s : served_)
         if (s.pending) try_answer(s);
       rt_.progress().set(lowest_open_tick());  // not in the clock's barrier: carried by the repeats
-    }
+      return true;
+    });
     return rt_.exit_code();
   }
 

@@ -7,6 +7,7 @@
 #include <atomic>
 #include <chrono>
 #include <cstddef>
+#include <functional>
 #include <memory>
 #include <mutex>
 #include <string>
@@ -14,6 +15,7 @@
 
 #include <dds/dds.h>
 
+#include "internal.hpp"
 #include "upwash/dds/participant.hpp"
 #include "upwash/dds/qos.hpp"
 #include "upwash/dds/status.hpp"
@@ -116,6 +118,7 @@ class ReaderCore {
   std::size_t take(std::size_t max_samples, Consume consume);
   bool wait(std::chrono::nanoseconds timeout);
   ReaderStatus status() const;
+  void on_data_available(std::function<void()> callback);
 
   /// The condition a WaitSet attaches: "holds samples".
   [[nodiscard]] dds_entity_t condition() const noexcept { return condition_; }
@@ -124,10 +127,12 @@ class ReaderCore {
 
  private:
   static void on_liveliness_changed(dds_entity_t reader, dds_liveliness_changed_status_t status, void* self);
+  static void on_data(dds_entity_t reader, void* self);
 
   std::shared_ptr<ParticipantCore> participant_;
   std::atomic<std::int32_t> alive_writers_{0};
   std::atomic<std::int64_t> liveliness_lost_{0};
+  DataCallback data_callback_;  // declared before the reader: outlives its listener
   Entity waitset_;     // this reader's own wait set, for wait()
   Entity subscriber_;  // owns the reader and its read condition
   dds_entity_t reader_ = 0;

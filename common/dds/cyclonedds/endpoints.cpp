@@ -74,9 +74,11 @@ ReaderCore::ReaderCore(std::shared_ptr<ParticipantCore> participant, Topic topic
   subscriber_ = Entity(create_group(participant_->participant(), false, options));
   if (subscriber_.get() < 0) throw Error(describe("creating a subscriber", topic, reason(subscriber_.get())));
 
-  // The listener only counts liveliness changes; data is taken by polling or a WaitSet.
+  // The listener counts liveliness changes and calls the data callback, if one is set; data is
+  // otherwise taken by polling or a WaitSet.
   dds_listener_t* listener = dds_create_listener(this);
   dds_lset_liveliness_changed_arg(listener, &ReaderCore::on_liveliness_changed, this, true);
+  dds_lset_data_available_arg(listener, &ReaderCore::on_data, this, true);
   dds_qos_t* qos = make_endpoint_qos(topic_qos(topic, participant_->options.qos));
   reader_ = dds_create_reader(subscriber_.get(), topic_entity, qos, listener);
   dds_delete_qos(qos);
@@ -117,6 +119,10 @@ ReaderStatus ReaderCore::status() const {
   status.incompatible_qos_count = incompatible.total_count;
   return status;
 }
+
+void ReaderCore::on_data_available(std::function<void()> callback) { data_callback_.set(std::move(callback)); }
+
+void ReaderCore::on_data(dds_entity_t /*reader*/, void* self) { static_cast<ReaderCore*>(self)->data_callback_(); }
 
 void ReaderCore::on_liveliness_changed(dds_entity_t /*reader*/, dds_liveliness_changed_status_t status, void* self) {
   // Registered with reset_on_invoke: each change is handed over once, so the

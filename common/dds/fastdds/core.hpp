@@ -5,6 +5,7 @@
 #include <array>
 #include <atomic>
 #include <chrono>
+#include <functional>
 #include <memory>
 #include <mutex>
 #include <vector>
@@ -20,6 +21,7 @@
 #include <fastdds/dds/subscriber/Subscriber.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
 
+#include "internal.hpp"
 #include "upwash/dds/participant.hpp"
 #include "upwash/dds/qos.hpp"
 #include "upwash/dds/status.hpp"
@@ -98,6 +100,7 @@ class ReaderCore : private fdds::DataReaderListener {
   std::size_t take(std::size_t max_samples, Consume consume);
   bool wait(std::chrono::nanoseconds timeout);
   ReaderStatus status() const;
+  void on_data_available(std::function<void()> callback);
 
   /// The condition a WaitSet attaches: "holds samples not yet taken".
   fdds::ReadCondition& condition() const noexcept { return *condition_; }
@@ -109,6 +112,7 @@ class ReaderCore : private fdds::DataReaderListener {
 
  private:
   void on_liveliness_changed(fdds::DataReader* reader, const fdds::LivelinessChangedStatus& status) override;
+  void on_data_available(fdds::DataReader* reader) override;
 
   std::shared_ptr<ParticipantCore> participant_;
   fdds::Subscriber* subscriber_ = nullptr;
@@ -116,6 +120,7 @@ class ReaderCore : private fdds::DataReaderListener {
   fdds::ReadCondition* condition_ = nullptr;
   std::atomic<std::int32_t> alive_writers_{0};
   std::atomic<std::int64_t> liveliness_lost_{0};
+  DataCallback data_callback_;
   std::vector<WaitSetCore*> waitsets_;  // guarded by links_mutex()
 };
 

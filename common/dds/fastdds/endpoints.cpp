@@ -88,9 +88,10 @@ ReaderCore::ReaderCore(std::shared_ptr<ParticipantCore> participant, Topic topic
 
   fdds::DataReaderQos reader_qos = subscriber_->get_default_datareader_qos();
   apply(topic_qos(topic, participant_->options.qos), reader_qos);
-  // The listener only counts liveliness changes; data is taken by polling or a WaitSet.
+  // The listener counts liveliness changes and calls the data callback, if one is set; data is
+  // otherwise taken by polling or a WaitSet.
   reader_ = subscriber_->create_datareader(topic_entity, reader_qos, this,
-                                           fdds::StatusMask::liveliness_changed());
+                                           fdds::StatusMask::liveliness_changed() << fdds::StatusMask::data_available());
   if (reader_ == nullptr) {
     dp->delete_subscriber(subscriber_);
     throw Error(describe("creating a reader", topic, "Fast DDS refused (see its log)"));
@@ -111,6 +112,7 @@ ReaderCore::~ReaderCore() {
     waitsets_.clear();
   }
   reader_->set_listener(nullptr);
+  data_callback_.set({});  // waits for a call in progress
   reader_->delete_readcondition(condition_);
   subscriber_->delete_datareader(reader_);
   participant_->participant->delete_subscriber(subscriber_);
@@ -146,6 +148,10 @@ void ReaderCore::on_liveliness_changed(fdds::DataReader* /*reader*/, const fdds:
   alive_writers_.store(status.alive_count);
   if (status.alive_count_change < 0) liveliness_lost_.fetch_add(-status.alive_count_change);
 }
+
+void ReaderCore::on_data_available(std::function<void()> callback) { data_callback_.set(std::move(callback)); }
+
+void ReaderCore::on_data_available(fdds::DataReader* /*reader*/) { data_callback_(); }
 
 void ReaderCore::linked(WaitSetCore* waitset) { waitsets_.push_back(waitset); }
 

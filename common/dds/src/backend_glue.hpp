@@ -8,7 +8,7 @@
 //     write(const void*), dispose(const void*), status(),
 //     wait_for_acknowledgments(ns), member `topic`;
 //   ReaderCore(same arguments) with take<WireType>(max, consume(const WireType&)),
-//     wait(ns), status(), member `topic`;
+//     wait(ns), status(), on_data_available(std::function<void()>), member `topic`;
 //   WaitSetCore(shared_ptr<ParticipantCore>) with attach, detach, wait, wake;
 //   Wire<Msg>::type, to_wire(const Msg&, Wire<Msg>::type&), from_wire(const Wire<Msg>::type&).
 #pragma once
@@ -90,6 +90,8 @@ ReaderBase& ReaderBase::operator=(ReaderBase&&) noexcept = default;
 bool ReaderBase::wait(std::chrono::nanoseconds timeout) { return core_->wait(timeout); }
 
 ReaderStatus ReaderBase::status() const { return core_->status(); }
+
+void ReaderBase::on_data_available(std::function<void()> callback) { core_->on_data_available(std::move(callback)); }
 
 std::string_view ReaderBase::topic_name() const noexcept { return dds::topic_name(core_->topic); }
 

@@ -4,6 +4,8 @@
 #include <chrono>
 #include <cstddef>
 #include <cstdint>
+#include <functional>
+#include <mutex>
 #include <string>
 #include <string_view>
 #include <thread>
@@ -37,5 +39,25 @@ bool poll_until(std::chrono::nanoseconds timeout, Done done) {
   }
   return true;
 }
+
+/// A reader's data-available callback, as both backends keep it: set() and clear() wait for a
+/// call in progress, so once clear() returns the callback's owner may go away.
+class DataCallback {
+ public:
+  /// Installs `callback` (empty: none).
+  void set(std::function<void()> callback) {
+    std::lock_guard lock(mutex_);
+    callback_ = std::move(callback);
+  }
+  /// Calls the callback, if any (on the vendor's thread that delivered the data).
+  void operator()() {
+    std::lock_guard lock(mutex_);
+    if (callback_) callback_();
+  }
+
+ private:
+  std::mutex mutex_;
+  std::function<void()> callback_;
+};
 
 }  // namespace upwash::dds::detail

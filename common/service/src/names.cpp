@@ -14,8 +14,11 @@ std::string follower_partition(std::string_view follower_id) {
 
 std::vector<ExpectedParticipant> expected_participants(const config::Scenario& sc, int shards) {
   std::vector<ExpectedParticipant> out;
-  out.push_back({uav_name(sc.leader.id), true});
-  for (const config::FollowerSpec& f : sc.followers) out.push_back({uav_name(f.id), true});
+  // Only the recorder gates the ticks: it counts a tick done once it holds every aircraft's and
+  // every follower's samples of it, so its progress bounds everyone's, at one Progress sample
+  // per tick instead of one per aircraft too (docs/PROTOCOL.md, step 2).
+  out.push_back({uav_name(sc.leader.id), false});
+  for (const config::FollowerSpec& f : sc.followers) out.push_back({uav_name(f.id), false});
   for (const config::FollowerSpec& f : sc.followers) out.push_back({esc_name(f.id), false});
   for (int i = 0; i < shards; ++i) out.push_back({wake_name(i), false});
   out.push_back({std::string(kRecorderName), true});

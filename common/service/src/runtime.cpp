@@ -86,16 +86,47 @@ bool ServiceRuntime::announce_ready() {
   return true;
 }
 
-RunState ServiceRuntime::wait(SteadyClock::time_point deadline) {
-  auto now = SteadyClock::now();
-  if (now >= next_housekeeping_) housekeeping(now);
-  if (state_ == RunState::running && Shutdown::requested()) state_ = RunState::interrupted;
-  if (state_ != RunState::running) return state_;
-  progress_.publish_due(now);
-  const auto until = std::min({deadline, next_housekeeping_, progress_.next_due()});
-  if (until > now) waitset_.wait(until - now);
-  if (Shutdown::requested()) state_ = RunState::interrupted;
+RunState ServiceRuntime::run(const Step& step, const Deadline& deadline) {
+  step_ = step;
+  deadline_ = deadline;
+  for (dds::ReaderBase* r : step_readers_) r->on_data_available([this] { request_step(); });
+  request_step();  // whatever arrived before
+  for (;;) {
+    SteadyClock::time_point now;
+    SteadyClock::time_point until;
+    {
+      std::lock_guard lock(step_mutex_);
+      now = SteadyClock::now();
+      if (now >= next_housekeeping_) housekeeping(now);
+      if (state_ == RunState::running && Shutdown::requested()) state_ = RunState::interrupted;
+      if (state_ != RunState::running) break;
+      progress_.publish_due(now);
+      until = std::min({node_deadline(), next_housekeeping_, progress_.next_due()});
+      planned_wake_ = until;
+    }
+    if (until > now) waitset_.wait(until - now);  // only wake() and signals end it early
+    // Each wake of this thread runs the step too: for the node's deadline, and for samples on
+    // readers not named in step_on() that no later sample will come to take.
+    request_step();
+  }
+  // Removing a callback waits for a call in progress, so no step runs once this is done.
+  for (dds::ReaderBase* r : step_readers_) r->on_data_available({});
   return state_;
+}
+
+void ServiceRuntime::request_step() {
+  // Whoever holds the lock runs the step again when asked while it ran: no request is lost, and
+  // a vendor thread never waits for the lock (it might hold a vendor lock the holder needs).
+  step_requested_.store(true);
+  while (step_requested_.load()) {
+    std::unique_lock lock(step_mutex_, std::try_to_lock);
+    if (!lock.owns_lock()) return;
+    step_requested_.store(false);
+    if (state_ != RunState::running) continue;
+    if (!step_()) state_ = RunState::stopped;
+    // run()'s thread sleeps until planned_wake_: tell it when that is now too late.
+    if (state_ != RunState::running || node_deadline() < planned_wake_) waitset_.wake();
+  }
 }
 
 void ServiceRuntime::housekeeping(SteadyClock::time_point now) {

@@ -22,7 +22,7 @@ TEST(Names, ParticipantNamesFollowTheProtocol) {
   EXPECT_EQ(kRecorderName, "recorder");
 }
 
-TEST(Names, TheClockWaitsForEveryoneAndTheBarrierIsTheAircraftAndTheRecorder) {
+TEST(Names, TheClockWaitsForEveryoneAndTheBarrierIsTheRecorder) {
   const config::Scenario sc = three_aircraft();
   const std::vector<ExpectedParticipant> expected = expected_participants(sc, 2);
   std::vector<std::string> names, barrier;
@@ -33,7 +33,7 @@ TEST(Names, TheClockWaitsForEveryoneAndTheBarrierIsTheAircraftAndTheRecorder) {
   const std::string leader = uav_name(sc.leader.id);
   EXPECT_EQ(names, (std::vector<std::string>{leader, "uav/follower1", "uav/follower2", "esc/follower1",
                                              "esc/follower2", "wake/0", "wake/1", "recorder"}));
-  EXPECT_EQ(barrier, (std::vector<std::string>{leader, "uav/follower1", "uav/follower2", "recorder"}));
+  EXPECT_EQ(barrier, (std::vector<std::string>{"recorder"}));
 }
 
 TEST(Names, FollowerJIsServedByShardJModN) {

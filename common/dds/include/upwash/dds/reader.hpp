@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <limits>
 #include <memory>
 #include <optional>
@@ -35,6 +36,12 @@ class ReaderBase {
   /// Blocks until at least `count` writers are matched or `timeout` passes;
   /// true when they are.
   bool wait_for_matched(std::int32_t count, std::chrono::nanoseconds timeout) const;
+  /// Calls `callback` on a vendor thread each time data arrives (once per sample or per batch,
+  /// as the vendor delivers them); an empty function removes it. Processing in that thread saves
+  /// the thread switch a WaitSet costs per sample. The callback must not block for long and must
+  /// not destroy the reader; setting or removing it waits for a call in progress, so after
+  /// on_data_available({}) returns the callback is no longer running.
+  void on_data_available(std::function<void()> callback);
   /// The topic read, e.g. "upwash/Pose".
   [[nodiscard]] std::string_view topic_name() const noexcept;
 

@@ -37,7 +37,7 @@ inline int shard_of(std::size_t follower_index, int shards) {
 /// A participant the clock waits for.
 struct ExpectedParticipant {
   std::string name;
-  bool barrier = false;  ///< gates the clock's ticks (every uav/* and the recorder)
+  bool barrier = false;  ///< gates the clock's ticks (the recorder only)
 };
 
 /// Everyone but the clock itself: every uav, every esc, wake/0 .. wake/shards-1, the recorder.

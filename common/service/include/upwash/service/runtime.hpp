@@ -2,8 +2,11 @@
 // say ready, repeat its Progress, follow RunControl, notice lost peers and signals.
 #pragma once
 
+#include <atomic>
 #include <chrono>
 #include <cstdint>
+#include <functional>
+#include <mutex>
 #include <string>
 #include <vector>
 
@@ -36,10 +39,15 @@ inline constexpr std::chrono::milliseconds kPeerLossGrace{300};
 dds::QosOptions qos_options(const config::Scenario& scenario);
 
 /// The common machinery of one service process, participant named `name` ("uav/leader", ...).
-/// A node creates its writers and readers on participant(), attaches its readers to waitset(),
-/// states what must be matched before the run may start, calls announce_ready(), then loops
-/// `while (runtime.wait(deadline) == RunState::running) { take everything; compute; }` and
-/// returns exit_code().
+/// A node creates its writers and readers on participant(), names with step_on() the readers
+/// whose data should make it compute, states what must be matched before the run may start,
+/// calls announce_ready(), then run(step, deadline) with `step` = "take everything; compute",
+/// and returns exit_code().
+///
+/// Threads: `step` runs on the DDS vendor's thread that delivered the data (saving a thread
+/// switch per sample, which is most of a lockstep tick's cost on 2 cores), or on the thread that
+/// called run() when the deadline passed; never on two threads at once. Everything the node
+/// touches in `step` is therefore only touched under the runtime's step lock.
 class ServiceRuntime {
  public:
   /// Joins the context's domain as `name` and creates the Progress writer and RunControl reader.
@@ -57,8 +65,9 @@ class ServiceRuntime {
   [[nodiscard]] const std::string& who() const noexcept { return who_; }
   /// The DDS participant to create endpoints on.
   [[nodiscard]] dds::Participant& participant() noexcept { return participant_; }
-  /// The wait set wait() blocks on; a signal wakes it. Attach every reader the node takes from.
-  [[nodiscard]] dds::WaitSet& waitset() noexcept { return waitset_; }
+  /// After run() begins, data arriving on `reader` runs the step. Readers not named here are
+  /// taken by the step whenever it runs for another reason.
+  void step_on(dds::ReaderBase& reader) { step_readers_.push_back(&reader); }
   /// Counter of dropped samples; reported by exit_code().
   [[nodiscard]] InvalidData& invalid() noexcept { return invalid_; }
   /// This participant's Progress.
@@ -76,9 +85,15 @@ class ServiceRuntime {
   /// Waits until every require_matched() holds (logging what is missing every few seconds), then
   /// publishes Progress{name, 0}. False when interrupted first.
   bool announce_ready();
-  /// Blocks until a reader attached to waitset() holds data, `deadline` passes or housekeeping is
-  /// due, and does the housekeeping. Returns the run state; the node goes on only while running.
-  RunState wait(SteadyClock::time_point deadline = SteadyClock::time_point::max());
+  /// What the node does when data arrives or its deadline passes: take everything, compute.
+  /// Returns false when the node is done (the run then ends for it, state stopped).
+  using Step = std::function<bool()>;
+  /// When the node next wants its step to run without new data (max(): never).
+  using Deadline = std::function<SteadyClock::time_point()>;
+  /// Runs the step once, then whenever data arrives on a step_on() reader or `deadline()` passes,
+  /// and does the housekeeping (RunControl, lost peers, Progress repeats, signals) in between,
+  /// until the run is no longer running. Returns the final state. No step runs after it returns.
+  RunState run(const Step& step, const Deadline& deadline = {});
   /// The run state as of the last wait().
   [[nodiscard]] RunState state() const noexcept { return state_; }
   /// True once RunControl start was seen.
@@ -100,6 +115,11 @@ class ServiceRuntime {
   };
   void housekeeping(SteadyClock::time_point now);
   std::string missing_matches() const;
+  /// Runs the step now, or makes the thread running it run it again; never blocks.
+  void request_step();
+  [[nodiscard]] SteadyClock::time_point node_deadline() const {
+    return deadline_ ? deadline_() : SteadyClock::time_point::max();
+  }
 
   ServiceContext context_;
   std::string name_;
@@ -111,6 +131,12 @@ class ServiceRuntime {
   InvalidData invalid_;
   std::vector<Requirement> requirements_;
   std::vector<Watched> watched_;
+  std::vector<dds::ReaderBase*> step_readers_;
+  Step step_;
+  Deadline deadline_;
+  std::mutex step_mutex_;                   ///< held while the step or the housekeeping runs
+  std::atomic<bool> step_requested_{false};
+  SteadyClock::time_point planned_wake_{};  ///< when run()'s thread next looks (step lock)
   std::vector<dds::RunControl> run_control_samples_;
   RunState state_ = RunState::running;
   bool started_ = false;
