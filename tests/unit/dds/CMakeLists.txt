@@ -69,7 +69,7 @@ upwash_add_dds_test(dds.instances  "Instances.*")
 upwash_add_dds_test(dds.durability "Durability.*")
 upwash_add_dds_test(dds.status     "Status.*")
 upwash_add_dds_test(dds.partition  "Partition.*")
-upwash_add_dds_test(dds.waitset    "WaitSet.*")
+upwash_add_dds_test(dds.waitset    "WaitSet.*:DataCallback.*")
 upwash_add_dds_test(dds.formation  "Formation.*")
 upwash_add_dds_test(dds.profile    "Profile.*")
 # The same multi-process tests with the shipped loopback-only profile and no

@@ -1,9 +1,12 @@
-// Blocking: a reader's own wait and a wait set over several readers.
+// Blocking and notification: a reader's own wait, a wait set over several readers, and the
+// data-available callback.
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <memory>
 #include <thread>
 
+#include "child_process.hpp"
 #include "support.hpp"
 
 namespace upwash::dds::testing {
@@ -106,6 +109,30 @@ TEST(WaitSet, AWaitSetDestroyedBeforeItsReadersLeavesThemUsable) {
   writer.write(make_sample<Tick>(3));
   EXPECT_TRUE(ticks.wait(2s));
   EXPECT_EQ(ticks.take().size(), 1U);
+}
+
+TEST(DataCallback, IsCalledOnAVendorThreadForDataFromAnotherProcessUntilRemoved) {
+  const std::int32_t domain = test_domain(19);
+  Participant service(options(domain, "test/callback"));
+  Reader<Pose> poses(service);
+  std::atomic<int> taken_in_callback{0};
+  std::atomic<bool> on_this_thread{false};
+  const std::thread::id test_thread = std::this_thread::get_id();
+  poses.on_data_available([&] {
+    if (std::this_thread::get_id() == test_thread) on_this_thread = true;
+    taken_in_callback += static_cast<int>(poses.take().size());  // taking inside is the point
+  });
+  ChildProcess peer(peer_program(), {"publish-pose", "--domain", std::to_string(domain), "--id", "uav7",
+                                     "--period-ms", "10"});
+  ASSERT_TRUE(poses.wait_for_matched(1, kDiscoveryTimeout));
+  EXPECT_TRUE(eventually(3s, [&] { return taken_in_callback.load() >= 5; }));
+  EXPECT_FALSE(on_this_thread.load());
+
+  poses.on_data_available({});  // returns once no call is in progress
+  const int before = taken_in_callback.load();
+  ASSERT_TRUE(poses.wait(2s)) << "the peer goes on publishing";
+  EXPECT_FALSE(poses.take().empty()) << "without a callback the samples stay for take()";
+  EXPECT_EQ(taken_in_callback.load(), before) << "a removed callback must not be called";
 }
 
 }  // namespace

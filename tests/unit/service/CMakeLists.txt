@@ -9,7 +9,7 @@ upwash_add_test(upwash_service_tests
   SOURCES test_cli.cpp test_invalid_data.cpp test_names.cpp test_run_result.cpp
   LIBS upwash::service)
 
-add_executable(upwash_service_dds_tests test_processes.cpp test_progress.cpp)
+add_executable(upwash_service_dds_tests test_processes.cpp test_progress.cpp test_runtime.cpp)
 target_link_libraries(upwash_service_dds_tests PRIVATE upwash::service upwash::sim GTest::gtest_main)
 target_compile_definitions(upwash_service_dds_tests PRIVATE
   UPWASH_UAV="$<TARGET_FILE:upwash-uav>"
@@ -19,7 +19,7 @@ target_compile_definitions(upwash_service_dds_tests PRIVATE
   UPWASH_RECORDER="$<TARGET_FILE:upwash-recorder>")
 add_dependencies(upwash_service_dds_tests upwash-uav upwash-esc upwash-wake upwash-clock upwash-recorder)
 upwash_target_defaults(upwash_service_dds_tests)
-foreach(suite ServiceFlags EscProcess ProgressTest ProgressBeforePublishing)
+foreach(suite ServiceFlags EscProcess ProgressTest ProgressBeforePublishing ServiceRuntime)
   add_test(NAME service.${suite}
            COMMAND ${_upwash_root}/tests/netns-run $<TARGET_FILE:upwash_service_dds_tests> --gtest_filter=${suite}.*)
   set_tests_properties(service.${suite} PROPERTIES LABELS "dds" TIMEOUT 120)

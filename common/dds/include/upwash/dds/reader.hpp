@@ -38,8 +38,10 @@ class ReaderBase {
   bool wait_for_matched(std::int32_t count, std::chrono::nanoseconds timeout) const;
   /// Calls `callback` on a vendor thread each time data arrives (once per sample or per batch,
   /// as the vendor delivers them); an empty function removes it. Processing in that thread saves
-  /// the thread switch a WaitSet costs per sample. The callback must not block for long and must
-  /// not destroy the reader; setting or removing it waits for a call in progress, so after
+  /// the thread switch a WaitSet costs per sample. For a writer in the same process the vendor
+  /// may call it inside that write(), where a take() can still come out empty (Fast DDS): do
+  /// not rely on it for local data. The callback must not block for long and must not destroy
+  /// the reader; setting or removing it waits for a call in progress, so after
   /// on_data_available({}) returns the callback is no longer running.
   void on_data_available(std::function<void()> callback);
   /// The topic read, e.g. "upwash/Pose".
