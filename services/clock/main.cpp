@@ -10,7 +10,7 @@ int main(int argc, char** argv) {
   cli.app().add_option("--shards", shards, "number of wake-field shards in the run")->capture_default_str();
   cli.app()
       .add_option("--window", window,
-                  "lockstep window W: tick k is published once every uav and the recorder have done k + 1 - W "
+                  "lockstep window W: tick k is published once the recorder has done k + 1 - W "
                   "(1.." + std::to_string(upwash::clock::kMaxWindow) + "); results do not depend on it")
       ->capture_default_str();
   return cli.run(argc, argv, [&](const upwash::service::ServiceContext& ctx) {
