@@ -31,7 +31,6 @@ class EscNode {
     rt_.require_matched(commands_, 2);  // our follower and the recorder
     rt_.require_matched(states_, 1);    // the recorder
     rt_.step_on(samples_);
-    rt_.watch_peers(samples_);
     command_.follower_id = state_.follower_id = sc_.followers[follower].id;
     taken_.reserve(16);
   }

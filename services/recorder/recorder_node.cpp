@@ -100,8 +100,6 @@ class RecorderNode {
     // next EscState, or by the housekeeping wake (25 ms) at the latest.
     rt_.step_on(infos_);
     rt_.step_on(states_);
-    for (dds::ReaderBase* r : std::initializer_list<dds::ReaderBase*>{&poses_, &samples_, &commands_, &states_, &replies_})
-      rt_.watch_peers(*r);
     for (std::size_t m = 0; m < index_.size(); ++m) pose_records_.push_back({0, 0.0, index_.id(m), {}, 0.0});
     for (std::size_t i = 0; i < index_.followers(); ++i) {
       sample_records_.push_back({0, 0.0, index_.follower_id(i), {}, 0.0, 0.0, 0.0});

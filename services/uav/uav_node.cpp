@@ -45,7 +45,6 @@ class TickIntake {
   explicit TickIntake(service::ServiceRuntime& rt) : rt_(rt), reader_(rt.participant()), ticks_(rt.scenario().ticks()) {
     samples_.reserve(16);
     rt.step_on(reader_);
-    rt.watch_peers(reader_);
   }
 
   /// Takes what arrived; afterwards ticks 0 .. released() - 1 may be computed.
@@ -228,10 +227,8 @@ class FollowerNode {
     service::ServiceRuntime& rt = link_.runtime();
     rt.require_matched(samples_, 2);   // its ESC and the recorder
     rt.require_matched(requests_, 1);  // a wake-field shard (the resend covers which one)
-    for (dds::ReaderBase* r : {static_cast<dds::ReaderBase*>(&commands_), static_cast<dds::ReaderBase*>(&replies_)}) {
-      rt.step_on(*r);
-      rt.watch_peers(*r);
-    }
+    rt.step_on(commands_);
+    rt.step_on(replies_);
     request_.follower_id = spec_.id;
     sample_.follower_id = spec_.id;
     command_samples_.reserve(16);

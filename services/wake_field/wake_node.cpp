@@ -62,10 +62,8 @@ class WakeNode {
     }
     poses_.emplace(rt_.participant());
     requests_.emplace(rt_.participant());
-    for (dds::ReaderBase* r : {static_cast<dds::ReaderBase*>(&*poses_), static_cast<dds::ReaderBase*>(&*requests_)}) {
-      rt_.step_on(*r);
-      rt_.watch_peers(*r);
-    }
+    rt_.step_on(*poses_);
+    rt_.step_on(*requests_);
     rt_.require_matched(*poses_, static_cast<int>(index_.size()));
     rt_.require_matched(*requests_, static_cast<int>(sc_.followers.size()));
     pose_samples_.reserve(64);

@@ -12,6 +12,15 @@ constexpr std::int32_t kPreallocatedSamples = 64;
 
 constexpr std::chrono::nanoseconds kHeartbeatPeriod = std::chrono::milliseconds{100};
 
+// After sending a sample to a reader, the writer ignores that reader's NACKs of it for this
+// long (it may still be in flight). Fast DDS re-arms the timer with every sample sent to every
+// reader and, at its default of 0, wakes its event thread for each: one thread switch per sample
+// and reader, measured as the largest cost left in a lockstep tick. While the timer is pending
+// re-arming it costs nothing, so 5 ms turns that into one wake per 5 ms. A lost sample is then
+// repaired at the next heartbeat after it (piggybacked, or kHeartbeatPeriod) rather than 5 ms
+// sooner; on one host samples are lost only when a shared-memory port overflows.
+constexpr std::chrono::nanoseconds kNackSuppression = std::chrono::milliseconds{5};
+
 // Everything both endpoint kinds share. Fast DDS readers default to
 // BEST_EFFORT and writers to TRANSIENT_LOCAL, so every policy is set.
 template <class EndpointQos>
@@ -52,6 +61,7 @@ void apply(const TopicQos& qos, fdds::DataWriterQos& writer_qos) {
   // every 3 s by default. That made wait_for_acknowledgments() take 3 s and
   // would leave a lost sample 3 s behind; 100 ms is Cyclone's default.
   writer_qos.reliable_writer_qos().times.heartbeatPeriod = to_duration(kHeartbeatPeriod, false);
+  writer_qos.reliable_writer_qos().times.nackSupressionDuration = to_duration(kNackSuppression, false);
 }
 
 void apply(const TopicQos& qos, fdds::DataReaderQos& reader_qos) { apply_common(qos, reader_qos); }

@@ -37,6 +37,9 @@ ServiceRuntime::ServiceRuntime(const ServiceContext& context, std::string name)
       invalid_(who_) {
   Shutdown::attach(waitset_);
   run_control_samples_.reserve(4);
+  // The clock's death is noticed on its RunControl writer; the clock notices everyone else's on
+  // their Progress writers (the only topics with a finite lease: common/dds/src/qos.cpp).
+  watch_peers(run_control_);
 }
 
 ServiceRuntime::~ServiceRuntime() { Shutdown::detach(waitset_); }

@@ -62,7 +62,19 @@ TEST(Qos, DeadlineIsOffUnlessTheDeploymentSetsOneAndOnlyForPerTickTopics) {
   EXPECT_EQ(topic_qos(Topic::EscCommand, wall).deadline, 5ms);
   EXPECT_EQ(topic_qos(Topic::AircraftInfo, wall).deadline, 0ns);
   EXPECT_EQ(topic_qos(Topic::RunControl, wall).deadline, 0ns);
-  EXPECT_EQ(topic_qos(Topic::Pose, wall).liveliness_lease, 2s);
+}
+
+TEST(Qos, TheLeaseIsOnTheLowRateControlTopicsAndTheDataTopicsHaveTheirOwn) {
+  const QosOptions run{.liveliness_lease = 2s};
+  EXPECT_EQ(topic_qos(Topic::Progress, run).liveliness_lease, 2s);
+  EXPECT_EQ(topic_qos(Topic::RunControl, run).liveliness_lease, 2s);
+  for (Topic topic : kAllTopics) {
+    if (topic_signals_liveliness(topic)) continue;
+    EXPECT_EQ(topic_qos(topic, run).liveliness_lease, 0ns) << topic_name(topic) << ": infinite by default";
+  }
+  const QosOptions watched_data{.liveliness_lease = 2s, .data_liveliness_lease = 300ms};
+  EXPECT_EQ(topic_qos(Topic::Pose, watched_data).liveliness_lease, 300ms);
+  EXPECT_EQ(topic_qos(Topic::Progress, watched_data).liveliness_lease, 2s);
 }
 
 TEST(Qos, ReplyPartitionsAreCoveredByTheWildcard) {

@@ -79,7 +79,10 @@ class ServiceRuntime {
   /// Before ready, `reader` must have matched at least `writers` writers.
   void require_matched(const dds::ReaderBase& reader, int writers);
   /// After the start, losing a writer that `reader` matched fails a lockstep run (exit 1); in a
-  /// wall-clock run it is logged and the run goes on.
+  /// wall-clock run it is logged and the run goes on. Only readers of the topics that carry a
+  /// process's liveliness (dds::topic_signals_liveliness) can lose a writer; the runtime watches
+  /// RunControl itself, so every process notices the clock's death, and the clock, watching
+  /// Progress, everyone else's (and then stops answering, which the others notice in turn).
   void watch_peers(const dds::ReaderBase& reader);
 
   /// Waits until every require_matched() holds (logging what is missing every few seconds), then
