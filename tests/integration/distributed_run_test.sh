@@ -68,10 +68,10 @@ for r in csv.DictReader(open('$tmp/run/drag_replies.csv')): shards.setdefault(r[
 assert len(shards)==2 and set().union(*shards.values())=={'0','1'} and all(len(s)==1 for s in shards.values()), shards"
     ;;
   wall-clock)
-    # Paced at 500 Hz: a 1 kHz wall clock for 8 processes on 2 cores misses most replies whenever
-    # anything else runs (measured: 15-40 % late with Fast DDS at load 7); at dt = 2 ms the NR-ESC
-    # converges in 9-10.5 s in-process.
-    scenario 16 wall 0.002
+    # The paper's 1 kHz. Measured with 12 s runs: 1-1.6 % of ticks without a reply in time on an
+    # idle machine (convergence 6.4-7.3 s, both vendors), 16.5 % with a lockstep run of 8 more
+    # processes beside it (Fast DDS; convergence 9.1-9.9 s). 16 s leaves room for a loaded machine.
+    scenario 16 wall
     launch_run "$tmp/run"; rc=$?
     check "wall-clock run exits 0" test "$rc" -eq 0
     check "wall-clock run converges" converged "$tmp/run"
