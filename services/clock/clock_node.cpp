@@ -42,13 +42,13 @@ class ClockNode {
         expected_(service::expected_participants(sc_, shards)),
         done_(expected_.size(), 0),
         seen_(expected_.size(), false),
+        heard_at_(expected_.size()),
         rt_(ctx, std::string(service::kClockName)),
         tick_writer_(rt_.participant()),
         control_(rt_.participant()),
         progress_in_(rt_.participant()) {
     for (std::size_t i = 0; i < expected_.size(); ++i) by_name_.emplace(expected_[i].name, i);
     rt_.step_on(progress_in_);
-    rt_.watch_peers(progress_in_);
     progress_samples_.reserve(64);
     tick_.final_tick = ticks_total_ - 1;
   }
@@ -77,6 +77,7 @@ class ClockNode {
     }
     if (phase_ == Phase::grace && now >= start_at_) start(now);
     if (phase_ == Phase::running) {
+      if (!check_peers(now)) return true;  // the runtime has failed the run
       release(now);
       print_progress(now, false);
       if (finished(now)) {
@@ -111,6 +112,7 @@ class ClockNode {
   void take_progress() {
     progress_samples_.clear();
     progress_in_.take(progress_samples_);
+    const auto now = SteadyClock::now();
     for (const dds::Progress& p : progress_samples_) {
       const auto it = by_name_.find(p.participant);
       const auto detail = [&] { return p.participant + " tick_done " + std::to_string(p.tick_done); };
@@ -119,6 +121,7 @@ class ClockNode {
         continue;
       }
       const std::size_t i = it->second;
+      heard_at_[i] = now;  // its repeats say it is there, whatever the value
       if (p.tick_done > ticks_total_) {
         rt_.invalid().drop(Invalid::future_tick, dds::Topic::Progress, detail);
       } else if (p.tick_done < done_[i]) {
@@ -134,6 +137,24 @@ class ClockNode {
     control_.write({dds::run_command::start, ticks_total_ - 1});
     phase_ = Phase::running;
     wall_start_ = now;
+    next_control_repeat_ = now + service::kRunControlRepeat;
+    std::fill(heard_at_.begin(), heard_at_.end(), now);
+  }
+
+  /// Repeats the start (everyone watches for it: service::kPeerSilence) and reports participants
+  /// whose Progress repeats stopped; false when that failed the run.
+  bool check_peers(SteadyClock::time_point now) {
+    if (now >= next_control_repeat_) {
+      control_.write({dds::run_command::start, ticks_total_ - 1});
+      next_control_repeat_ = now + service::kRunControlRepeat;
+    }
+    for (std::size_t i = 0; i < expected_.size(); ++i) {
+      if (lost_[i] || now - heard_at_[i] <= service::kPeerSilence) continue;
+      lost_[i] = true;
+      rt_.peer_lost(expected_[i].name + " has been silent for " + std::to_string(service::kPeerSilence.count()) +
+                    " ms after the start (its process died or stopped answering)");
+    }
+    return rt_.state() != RunState::failed;
   }
 
   void publish_tick(std::uint64_t k) {
@@ -195,6 +216,8 @@ class ClockNode {
   std::unordered_map<std::string, std::size_t> by_name_;
   std::vector<std::uint64_t> done_;
   std::vector<bool> seen_;
+  std::vector<SteadyClock::time_point> heard_at_;  ///< when each participant's Progress last came
+  std::vector<bool> lost_ = std::vector<bool>(expected_.size(), false);
   service::ServiceRuntime rt_;
   dds::Writer<dds::Tick> tick_writer_;
   dds::Writer<dds::RunControl> control_;
@@ -204,6 +227,7 @@ class ClockNode {
   Phase phase_ = Phase::waiting;
   SteadyClock::time_point start_at_{};
   SteadyClock::time_point wall_start_{};
+  SteadyClock::time_point next_control_repeat_{};
   std::uint64_t next_tick_ = 0;
   std::uint64_t printed_ = std::numeric_limits<std::uint64_t>::max();
   SteadyClock::time_point next_print_{};

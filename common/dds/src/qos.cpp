@@ -39,9 +39,9 @@ struct TopicRow {
 // once every input tagged k is there, so one lost sample stalls the run rather
 // than degrading it. Liveliness is AUTOMATIC; the deployment's lease applies to
 // the two topics every process writes at a low rate whatever it does (Progress,
-// repeated every 50 ms, and RunControl from the clock), which is where a
-// process's death is noticed; the other topics get the data lease (infinite by
-// default: see QosOptions). Deadline applies to the per-tick topics only, and
+// repeated every 50 ms, and RunControl from the clock), the two a process's
+// death shows on; the other topics get the data lease (infinite by default: see
+// QosOptions). Deadline applies to the per-tick topics only, and
 // only when the deployment sets one (wall-clock runs).
 constexpr std::array<TopicRow, kTopicCount> kTopicTable = {{
     // The static description of an aircraft. TRANSIENT_LOCAL so that a process

@@ -37,9 +37,6 @@ ServiceRuntime::ServiceRuntime(const ServiceContext& context, std::string name)
       invalid_(who_) {
   Shutdown::attach(waitset_);
   run_control_samples_.reserve(4);
-  // The clock's death is noticed on its RunControl writer; the clock notices everyone else's on
-  // their Progress writers (the only topics with a finite lease: common/dds/src/qos.cpp).
-  watch_peers(run_control_);
 }
 
 ServiceRuntime::~ServiceRuntime() { Shutdown::detach(waitset_); }
@@ -51,8 +48,6 @@ void ServiceRuntime::require_matched(const dds::WriterBase& writer, int readers)
 void ServiceRuntime::require_matched(const dds::ReaderBase& reader, int writers) {
   requirements_.push_back({nullptr, &reader, writers});
 }
-
-void ServiceRuntime::watch_peers(const dds::ReaderBase& reader) { watched_.push_back({&reader, 0}); }
 
 std::string ServiceRuntime::missing_matches() const {
   std::string missing;
@@ -126,7 +121,7 @@ void ServiceRuntime::request_step() {
     if (!lock.owns_lock()) return;
     step_requested_.store(false);
     if (state_ != RunState::running) continue;
-    if (!step_()) state_ = RunState::stopped;
+    if (!step_() && state_ == RunState::running) state_ = RunState::stopped;
     // run()'s thread sleeps until planned_wake_: tell it when that is now too late.
     if (state_ != RunState::running || node_deadline() < planned_wake_) waitset_.wake();
   }
@@ -137,33 +132,25 @@ void ServiceRuntime::housekeeping(SteadyClock::time_point now) {
   run_control_samples_.clear();
   run_control_.take(run_control_samples_);
   for (const dds::RunControl& c : run_control_samples_) {
+    last_run_control_ = now;
     if (c.command == dds::run_command::start) {
-      if (!started_)
-        for (Watched& w : watched_) w.lost_at_start = w.reader->status().liveliness_lost_count;
       started_ = true;
     } else if (c.command == dds::run_command::stop) {
       started_ = true;
       if (state_ == RunState::running) state_ = RunState::stopped;
     }
   }
-  if (started_ && state_ == RunState::running) {
-    const dds::ReaderBase* lost = nullptr;
-    for (const Watched& w : watched_)
-      if (w.reader->status().liveliness_lost_count > w.lost_at_start) lost = w.reader;
-    if (lost && !peer_lost_) {
-      peer_lost_ = true;
-      peer_lost_since_ = now;
-    } else if (lost && now - peer_lost_since_ >= kPeerLossGrace) {
-      const std::string what = "lost a writer of " + std::string(lost->topic_name()) +
-                               " after the start (its process died or stopped answering)";
-      if (context_.scenario.clock == config::ClockMode::Lockstep) {
-        fail(what + "; giving up");  // lockstep cannot go on without it
-      } else if (!peer_loss_noted_) {
-        // Wall clock: the missing inputs are the fail-safe's business (hold the last command).
-        std::fprintf(stderr, "%s: %s; going on\n", who_.c_str(), what.c_str());
-        peer_loss_noted_ = true;
-      }
-    }
+  if (started_ && state_ == RunState::running && now - last_run_control_ > kPeerSilence)
+    peer_lost("heard nothing from the clock for " + std::to_string(kPeerSilence.count()) +
+              " ms after the start (its process died or stopped answering)");
+}
+
+void ServiceRuntime::peer_lost(const std::string& what) {
+  if (context_.scenario.clock == config::ClockMode::Lockstep) {
+    fail(what + "; giving up");
+  } else if (!peer_loss_noted_) {
+    std::fprintf(stderr, "%s: %s; going on\n", who_.c_str(), what.c_str());
+    peer_loss_noted_ = true;
   }
 }
 

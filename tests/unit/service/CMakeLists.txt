@@ -19,7 +19,7 @@ target_compile_definitions(upwash_service_dds_tests PRIVATE
   UPWASH_RECORDER="$<TARGET_FILE:upwash-recorder>")
 add_dependencies(upwash_service_dds_tests upwash-uav upwash-esc upwash-wake upwash-clock upwash-recorder)
 upwash_target_defaults(upwash_service_dds_tests)
-foreach(suite ServiceFlags EscProcess ProgressTest ProgressBeforePublishing ServiceRuntime)
+foreach(suite ServiceFlags EscProcess PeerSilence ProgressTest ProgressBeforePublishing ServiceRuntime)
   add_test(NAME service.${suite}
            COMMAND ${_upwash_root}/tests/netns-run $<TARGET_FILE:upwash_service_dds_tests> --gtest_filter=${suite}.*)
   set_tests_properties(service.${suite} PROPERTIES LABELS "dds" TIMEOUT 120)

@@ -11,6 +11,7 @@
 #include "child.hpp"
 #include "upwash/dds/dds.hpp"
 #include "upwash/service/names.hpp"
+#include "upwash/service/runtime.hpp"
 #include "upwash/sim/factory.hpp"
 
 namespace upwash::service {
@@ -142,6 +143,43 @@ TEST(EscProcess, StepsLikeTheInProcessControllerDropsInvalidSamplesAndStopsOnSig
   EXPECT_NE(err.find("dropped 1 upwash/DragSample samples (non-finite value)"), std::string::npos) << err;
   EXPECT_NE(err.find("dropped 1 upwash/DragSample samples (tick from the past)"), std::string::npos) << err;
   EXPECT_NE(err.find("dropped 1 upwash/DragSample samples (id not in the scenario)"), std::string::npos) << err;
+}
+
+}  // namespace
+}  // namespace upwash::service
+
+namespace upwash::service {
+namespace {
+
+TEST(PeerSilence, AServiceGivesUpWhenTheClockFallsSilentAfterTheStart) {
+  const config::Scenario sc = config::paper_single_scenario();
+  const config::FollowerSpec& f = sc.followers.front();
+  constexpr int kDomain = 22;
+  Child esc(UPWASH_ESC, {"--scenario", scenario().str(), "--domain", std::to_string(kDomain), "--id", f.id});
+  // Stand-ins for the readers the ESC waits for, and for the clock.
+  dds::Participant test({.domain_id = kDomain, .name = "test/clock"});
+  dds::Reader<dds::EscCommand> commands(test, dds::EndpointOptions{follower_partition(f.id)});
+  dds::Reader<dds::EscCommand> recorded(test, dds::EndpointOptions{std::string(kAllFollowerPartitions)});
+  dds::Reader<dds::EscState> states(test);
+  dds::Reader<dds::Progress> progress(test);
+  dds::Writer<dds::RunControl> control(test);
+  ASSERT_FALSE(take_until(progress, 1, 20s).empty()) << "upwash-esc never said ready: " << esc.err();
+
+  // The clock repeats the start: the ESC goes on.
+  const auto repeat_until = SteadyClock::now() + 2 * kPeerSilence;
+  while (SteadyClock::now() < repeat_until) {
+    control.write({dds::run_command::start, sc.ticks() - 1});
+    std::this_thread::sleep_for(kRunControlRepeat);
+  }
+  EXPECT_FALSE(esc.wait(10ms).has_value()) << "gave up while the clock was there: " << esc.err();
+
+  // The clock falls silent: the ESC fails the lockstep run on its own.
+  const auto silent_from = SteadyClock::now();
+  const std::optional<int> code = esc.wait(5s);
+  ASSERT_TRUE(code.has_value()) << "still running 5 s after the clock went silent";
+  EXPECT_EQ(*code, 1);
+  EXPECT_GE(SteadyClock::now() - silent_from, kPeerSilence - kRunControlRepeat);
+  EXPECT_NE(esc.err().find("heard nothing from the clock"), std::string::npos) << esc.err();
 }
 
 }  // namespace

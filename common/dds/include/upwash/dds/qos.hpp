@@ -27,8 +27,9 @@ struct QosOptions {
   /// The same for every other topic (the per-tick data and AircraftInfo); zero,
   /// infinite, by default. Fast DDS re-arms a timer, waking its event thread, on
   /// every write to a topic with a finite lease: on the per-tick topics that was
-  /// one thread switch per sample, a fifth of a lockstep tick's cost. A process's
-  /// death is noticed on its Progress and RunControl writers instead.
+  /// one thread switch per sample, a fifth of a lockstep tick's cost. The services
+  /// notice a dead process by its silence on Progress and RunControl instead
+  /// (docs/PROTOCOL.md).
   std::chrono::nanoseconds data_liveliness_lease{0};
 };
 

@@ -31,9 +31,15 @@ enum class RunState {
 /// How often wait() takes RunControl, checks the peers and repeats Progress. RunControl is read
 /// here rather than through the wait set so that the hot path never pays for it.
 inline constexpr std::chrono::milliseconds kHousekeepingPeriod{25};
-/// A writer lost after the start fails the run only if no RunControl stop follows within this
-/// time (at the end of a run, peers leave as soon as they read the stop).
-inline constexpr std::chrono::milliseconds kPeerLossGrace{300};
+/// After the start, a participant that has published nothing for this long is lost: every process
+/// repeats its Progress every 50 ms (kProgressRepeat), the clock its RunControl every
+/// kRunControlRepeat. Checked by the application rather than by DDS liveliness, which Fast DDS 2.9
+/// did not report for a killed process here (measured: alive_count stayed up for 8 s past a 1 s
+/// lease), so that both vendors behave the same.
+inline constexpr std::chrono::milliseconds kPeerSilence{1000};
+/// How often the clock repeats RunControl{start} while the run goes on, so that every process can
+/// tell that the clock is still there.
+inline constexpr std::chrono::milliseconds kRunControlRepeat{250};
 
 /// DDS QoS choices of a run; every process of the run derives the same from the scenario.
 dds::QosOptions qos_options(const config::Scenario& scenario);
@@ -78,12 +84,11 @@ class ServiceRuntime {
   void require_matched(const dds::WriterBase& writer, int readers);
   /// Before ready, `reader` must have matched at least `writers` writers.
   void require_matched(const dds::ReaderBase& reader, int writers);
-  /// After the start, losing a writer that `reader` matched fails a lockstep run (exit 1); in a
-  /// wall-clock run it is logged and the run goes on. Only readers of the topics that carry a
-  /// process's liveliness (dds::topic_signals_liveliness) can lose a writer; the runtime watches
-  /// RunControl itself, so every process notices the clock's death, and the clock, watching
-  /// Progress, everyone else's (and then stops answering, which the others notice in turn).
-  void watch_peers(const dds::ReaderBase& reader);
+  /// A peer was lost after the start (`what` says which): fails a lockstep run (exit 1), which
+  /// cannot go on without it; in a wall-clock run it is logged once and the run goes on (the
+  /// missing inputs are the fail-safe's business). The runtime calls it itself when the clock has
+  /// been silent for kPeerSilence; the clock calls it for the other participants.
+  void peer_lost(const std::string& what);
 
   /// Waits until every require_matched() holds (logging what is missing every few seconds), then
   /// publishes Progress{name, 0}. False when interrupted first.
@@ -112,10 +117,6 @@ class ServiceRuntime {
     const dds::ReaderBase* reader = nullptr;
     int count = 0;
   };
-  struct Watched {
-    const dds::ReaderBase* reader;
-    std::int64_t lost_at_start = 0;
-  };
   void housekeeping(SteadyClock::time_point now);
   std::string missing_matches() const;
   /// Runs the step now, or makes the thread running it run it again; never blocks.
@@ -133,7 +134,6 @@ class ServiceRuntime {
   dds::Reader<dds::RunControl> run_control_;
   InvalidData invalid_;
   std::vector<Requirement> requirements_;
-  std::vector<Watched> watched_;
   std::vector<dds::ReaderBase*> step_readers_;
   Step step_;
   Deadline deadline_;
@@ -144,8 +144,7 @@ class ServiceRuntime {
   RunState state_ = RunState::running;
   bool started_ = false;
   SteadyClock::time_point next_housekeeping_{};
-  SteadyClock::time_point peer_lost_since_{};
-  bool peer_lost_ = false;
+  SteadyClock::time_point last_run_control_{};  ///< when RunControl was last heard
   bool peer_loss_noted_ = false;
 };
 
