@@ -5,12 +5,6 @@
 #include "upwash/sim/optimum.hpp"
 
 namespace upwash::service {
-namespace {
-
-/// Eq (30)'s weights on the diagonal of P, as in formation_sim.cpp: gradient 100, Hessian 1.
-const Eigen::Vector4d kFitnessWeights(100.0, 100.0, 1.0, 1.0);
-
-}  // namespace
 
 RunResultBuilder::RunResultBuilder(const config::Scenario& scenario)
     : scenario_(scenario), followers_(scenario.followers.size()) {
@@ -24,7 +18,7 @@ void RunResultBuilder::add(std::size_t follower, std::uint64_t tick, const Eigen
   const double t = static_cast<double>(tick) * dt;
   Follower& f = followers_[follower];
   f.last_rel_m = relative_m;
-  f.fitness_j += kFitnessWeights.dot(covariance) * dt;
+  f.fitness_j += sim::kEq30Weights.dot(covariance) * dt;
   f.track.push_back({t, Eigen::Vector2d(relative_m.y(), relative_m.z()), command_m, delta_cd_true});
   if (t > scenario_.duration_s - 1.0) {
     f.last_second_dcd += delta_cd_true;

@@ -4,12 +4,6 @@
 #include "upwash/sim/factory.hpp"
 
 namespace upwash::sim {
-namespace {
-
-/// Eq (30)'s weights on the diagonal of P: gradient 100, Hessian 1.
-const Eigen::Vector4d kFitnessWeights(100.0, 100.0, 1.0, 1.0);
-
-}  // namespace
 
 RunResult run_scenario(const config::Scenario& sc, const RunOptions& options) {
   const aero::WakeModel model(sc.wake);
@@ -63,7 +57,7 @@ RunResult run_scenario(const config::Scenario& sc, const RunOptions& options) {
       const Eigen::Vector2d yz(rel.y(), rel.z());
       commands[i] = seekers[i]->step({t, yz, cost});
       const esc::Estimate est = seekers[i]->estimate();
-      result.followers[i].fitness_j += kFitnessWeights.dot(est.covariance) * dt;
+      result.followers[i].fitness_j += kEq30Weights.dot(est.covariance) * dt;
       if (need_tracks) tracks[i].push_back({t, yz, commands[i], c.delta_cd});
       if (t > sc.duration_s - 1.0) {
         last_second_dcd[i] += c.delta_cd;

@@ -26,6 +26,7 @@
 
 #include "upwash/config/scenario.hpp"
 #include "upwash/optim/optimiser.hpp"
+#include "upwash/sim/formation_sim.hpp"  // kEq30Weights
 #include "upwash/sim/noise_covariances.hpp"
 #include "upwash/sim/study_context.hpp"
 #include "upwash/sim/study_statistics.hpp"
@@ -38,9 +39,6 @@
 #include <vector>
 
 namespace upwash::sim {
-
-/// Eq (30)'s weights on diag(P): gradient 100, Hessian 1 (paper section 5.2).
-inline const Eigen::Vector4d kEq30Weights{100.0, 100.0, 1.0, 1.0};
 
 /// The box the optimisers search, in log10 of each diagonal entry of Q and R.
 struct TuningSpace {

@@ -13,6 +13,9 @@
 
 namespace upwash::sim {
 
+/// Eq (30)'s weights on diag(P): gradient 100, Hessian 1 (paper section 5.2).
+inline const Eigen::Vector4d kEq30Weights{100.0, 100.0, 1.0, 1.0};
+
 /// How one follower did.
 struct FollowerResult {
   std::string id;
@@ -21,7 +24,7 @@ struct FollowerResult {
   Eigen::Vector3d final_offset_b = Eigen::Vector3d::Zero();  ///< last offset in the leader's body frame [spans]
   double drag_reduction_pct = 0.0;  ///< mean over the last second, % of its own induced drag
   std::vector<TrackPoint> track;    ///< every tick (kept only when asked)
-  double fitness_j = 0.0;           ///< eq (30) with weights (100, 100, 1, 1): sum of weighted P diag * dt
+  double fitness_j = 0.0;           ///< eq (30) with kEq30Weights: sum of weighted P diag * dt
 };
 
 /// How a run went.
