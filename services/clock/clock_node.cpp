@@ -43,6 +43,7 @@ class ClockNode {
         done_(expected_.size(), 0),
         seen_(expected_.size(), false),
         heard_at_(expected_.size()),
+        lost_(expected_.size(), false),
         rt_(ctx, std::string(service::kClockName)),
         tick_writer_(rt_.participant()),
         control_(rt_.participant()),
@@ -217,7 +218,7 @@ class ClockNode {
   std::vector<std::uint64_t> done_;
   std::vector<bool> seen_;
   std::vector<SteadyClock::time_point> heard_at_;  ///< when each participant's Progress last came
-  std::vector<bool> lost_ = std::vector<bool>(expected_.size(), false);
+  std::vector<bool> lost_;  ///< reported as silent already
   service::ServiceRuntime rt_;
   dds::Writer<dds::Tick> tick_writer_;
   dds::Writer<dds::RunControl> control_;

@@ -13,7 +13,6 @@ namespace upwash::esc_service {
 namespace {
 
 using service::Invalid;
-using service::RunState;
 
 /// On DragSample(ID, k): one controller step, then EscCommand(ID, k + 1) and EscState(ID, k).
 class EscNode {

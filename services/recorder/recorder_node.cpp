@@ -17,8 +17,8 @@ namespace upwash::recorder {
 namespace {
 
 using service::Invalid;
+
 constexpr std::uint64_t kNoTick = std::numeric_limits<std::uint64_t>::max();
-using service::RunState;
 
 /// Ticks held while incomplete in lockstep: the depth of the per-tick topics. The clock's window
 /// (at most 8) keeps every producer within a few ticks of our tick_done, far inside this.

@@ -17,7 +17,6 @@ namespace {
 
 using namespace std::chrono_literals;
 using service::Invalid;
-using service::RunState;
 using service::SteadyClock;
 
 /// A follower resends its DragRequest this often until the reply comes (docs/PROTOCOL.md step 4):

@@ -17,7 +17,6 @@ namespace upwash::wake {
 namespace {
 
 using service::Invalid;
-using service::RunState;
 
 /// Ticks of poses held per aircraft: the Pose topic's depth. The clock's window (at most 8) keeps
 /// every aircraft within a few ticks of the slowest follower, far inside this.

@@ -15,7 +15,6 @@ void validate(const ParticipantOptions& options) {
   }
   if (options.qos.deadline.count() < 0) throw Error("DDS deadline must not be negative");
   if (options.qos.liveliness_lease.count() < 0) throw Error("DDS liveliness lease must not be negative");
-  if (options.qos.data_liveliness_lease.count() < 0) throw Error("DDS data liveliness lease must not be negative");
 }
 
 void require_bounded(std::string_view value, std::size_t max_length, std::string_view field) {

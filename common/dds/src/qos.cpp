@@ -32,69 +32,65 @@ struct TopicRow {
   Durability durability;
   std::int32_t history_depth;  // KEEP_LAST, per instance
   bool per_tick;               // published once per tick per instance: deadline applies
-  bool signals_liveliness;     // written by every process at a low rate: carries its liveliness
 };
 
 // All topics are RELIABLE: lockstep (DESIGN.md section 3) computes tick k only
 // once every input tagged k is there, so one lost sample stalls the run rather
-// than degrading it. Liveliness is AUTOMATIC; the deployment's lease applies to
-// the two topics every process writes at a low rate whatever it does (Progress,
-// repeated every 50 ms, and RunControl from the clock), the two a process's
-// death shows on; the other topics get the data lease (infinite by default: see
-// QosOptions). Deadline applies to the per-tick topics only, and
-// only when the deployment sets one (wall-clock runs).
+// than degrading it. Liveliness is AUTOMATIC with the deployment's lease
+// (infinite by default: see QosOptions). Deadline applies to the per-tick
+// topics only, and only when the deployment sets one (wall-clock runs).
 constexpr std::array<TopicRow, kTopicCount> kTopicTable = {{
     // The static description of an aircraft. TRANSIENT_LOCAL so that a process
     // that starts late (a restarted wake-field shard, the recorder, a follower
     // in a reverse-order start) still learns the formation; KEEP_LAST 1 because
     // only the latest description of an aircraft matters. Not periodic.
     {Topic::AircraftInfo, "upwash/AircraftInfo", "upwash::msg::AircraftInfo", true,
-     Reliability::reliable, Durability::transient_local, 1, false, false},
+     Reliability::reliable, Durability::transient_local, 1, false},
     // Every aircraft's pose every tick. VOLATILE: a late joiner needs current
     // poses, not history. Depth 64 per aircraft: a reader may fall 64 ticks
     // (64 ms at 1 kHz) behind one aircraft before a sample is overwritten,
     // which then shows in sample_lost_count.
     {Topic::Pose, "upwash/Pose", "upwash::msg::Pose", true,
-     Reliability::reliable, Durability::volatile_, 64, true, false},
+     Reliability::reliable, Durability::volatile_, 64, true},
     // A follower's drag request. Keyed by follower so that one follower's
     // requests can never displace another's (KEEP_LAST depth counts per
     // instance). Depth 16: a follower has one request per tick outstanding,
     // plus its resends.
     {Topic::DragRequest, "upwash/DragRequest", "upwash::msg::DragRequest", true,
-     Reliability::reliable, Durability::volatile_, 16, true, false},
+     Reliability::reliable, Durability::volatile_, 16, true},
     // The wake-field service's reply, written into the asking follower's
     // partition (reply_partition()) so that it is not fanned out to every
     // client. Keyed and sized like the request it answers.
     {Topic::DragReply, "upwash/DragReply", "upwash::msg::DragReply", true,
-     Reliability::reliable, Durability::volatile_, 16, true, false},
+     Reliability::reliable, Durability::volatile_, 16, true},
     // A follower's drag measurement, the ESC's input, every tick. Depth as Pose.
     {Topic::DragSample, "upwash/DragSample", "upwash::msg::DragSample", true,
-     Reliability::reliable, Durability::volatile_, 64, true, false},
+     Reliability::reliable, Durability::volatile_, 64, true},
     // The ESC's command for one tick; a lost command stalls its follower.
     // Depth 16: the ESC is at most a tick or two ahead of its aircraft.
     {Topic::EscCommand, "upwash/EscCommand", "upwash::msg::EscCommand", true,
-     Reliability::reliable, Durability::volatile_, 16, true, false},
+     Reliability::reliable, Durability::volatile_, 16, true},
     // The ESC's estimates, for the record only; still RELIABLE so the
     // recorder's table is complete and comparable with the in-process run.
     // Depth as Pose, for a recorder that falls behind while writing files.
     {Topic::EscState, "upwash/EscState", "upwash::msg::EscState", true,
-     Reliability::reliable, Durability::volatile_, 64, true, false},
+     Reliability::reliable, Durability::volatile_, 64, true},
     // The lockstep clock (one writer, no key). TRANSIENT_LOCAL so a process
     // that joins late gets the current tick at once instead of waiting for the
     // next one (it drops the older ones as ticks from the past). Depth 8: the
     // clock never runs more than one tick ahead of the slowest participant.
     {Topic::Tick, "upwash/Tick", "upwash::msg::ClockTick", false,
-     Reliability::reliable, Durability::transient_local, 8, true, false},
+     Reliability::reliable, Durability::transient_local, 8, true},
     // "I finished tick k", one instance per participant. The clock advances
     // only when every participant has reported, so a lost report stalls the
     // run. Depth 16 per participant.
     {Topic::Progress, "upwash/Progress", "upwash::msg::Progress", true,
-     Reliability::reliable, Durability::volatile_, 16, true, true},
+     Reliability::reliable, Durability::volatile_, 16, true},
     // Start or stop the run (no key). The latest command is the state of the
     // run: TRANSIENT_LOCAL KEEP_LAST 1, so a process that starts after the run
     // did still learns it has started (or stopped). Not periodic.
     {Topic::RunControl, "upwash/RunControl", "upwash::msg::RunControl", false,
-     Reliability::reliable, Durability::transient_local, 1, false, true},
+     Reliability::reliable, Durability::transient_local, 1, false},
 }};
 
 constexpr bool table_is_in_topic_order() {
@@ -115,8 +111,6 @@ std::string_view type_name(Topic topic) noexcept { return row(topic).type_name; 
 
 bool topic_is_keyed(Topic topic) noexcept { return row(topic).keyed; }
 
-bool topic_signals_liveliness(Topic topic) noexcept { return row(topic).signals_liveliness; }
-
 std::string reply_partition(std::string_view follower_id) {
   return std::string("upwash.reply.").append(follower_id);
 }
@@ -131,7 +125,7 @@ TopicQos topic_qos(Topic topic, const QosOptions& options) {
   // DDS's default of 10 instances, after which write() fails.
   qos.max_instances = r.keyed ? kMaxInstancesPerTopic : 1;
   qos.deadline = r.per_tick ? options.deadline : std::chrono::nanoseconds{0};
-  qos.liveliness_lease = r.signals_liveliness ? options.liveliness_lease : options.data_liveliness_lease;
+  qos.liveliness_lease = options.liveliness_lease;
   qos.max_blocking = kMaxBlocking;
   return qos;
 }

@@ -3,7 +3,7 @@
 //   echo         --domain D --count N         takes every message type from partition
 //                                             "ping" and writes it back to "pong";
 //                                             exits 0 after N samples
-//   publish-pose --domain D --id ID --period-ms P [--deadline-ms X] [--lease-ms L] [--data-lease-ms L]
+//   publish-pose --domain D --id ID --period-ms P [--deadline-ms X] [--lease-ms L]
 //                                             writes a Pose every P ms until killed
 //   formation    --domain D --id ID --expect N publishes its AircraftInfo and exits 0
 //                                             once all N aircraft (itself included)
@@ -36,8 +36,7 @@ struct Arguments {
   int expect = 0;
   int period_ms = 10;
   int deadline_ms = 0;
-  int lease_ms = 1000;
-  int data_lease_ms = 0;  // QosOptions::data_liveliness_lease: infinite, as the services use it
+  int lease_ms = 0;  // QosOptions::liveliness_lease: 0 is infinite, the default
   int timeout_s = 20;
 };
 
@@ -55,7 +54,6 @@ Arguments parse(int argc, char** argv) {
     else if (flag == "--period-ms") a.period_ms = std::stoi(value);
     else if (flag == "--deadline-ms") a.deadline_ms = std::stoi(value);
     else if (flag == "--lease-ms") a.lease_ms = std::stoi(value);
-    else if (flag == "--data-lease-ms") a.data_lease_ms = std::stoi(value);
     else if (flag == "--timeout-s") a.timeout_s = std::stoi(value);
     else throw std::runtime_error("unknown flag " + std::string(flag));
   }
@@ -65,8 +63,7 @@ Arguments parse(int argc, char** argv) {
 
 QosOptions qos_of(const Arguments& a) {
   return {.deadline = std::chrono::milliseconds{a.deadline_ms},
-          .liveliness_lease = std::chrono::milliseconds{a.lease_ms},
-          .data_liveliness_lease = std::chrono::milliseconds{a.data_lease_ms}};
+          .liveliness_lease = std::chrono::milliseconds{a.lease_ms}};
 }
 
 // Echoes one message type: a reader on "ping", a writer on "pong".

@@ -64,17 +64,12 @@ TEST(Qos, DeadlineIsOffUnlessTheDeploymentSetsOneAndOnlyForPerTickTopics) {
   EXPECT_EQ(topic_qos(Topic::RunControl, wall).deadline, 0ns);
 }
 
-TEST(Qos, TheLeaseIsOnTheLowRateControlTopicsAndTheDataTopicsHaveTheirOwn) {
-  const QosOptions run{.liveliness_lease = 2s};
-  EXPECT_EQ(topic_qos(Topic::Progress, run).liveliness_lease, 2s);
-  EXPECT_EQ(topic_qos(Topic::RunControl, run).liveliness_lease, 2s);
+TEST(Qos, TheLeaseIsInfiniteByDefaultAndTheDeploymentsOnEveryTopicWhenSet) {
+  const QosOptions leased{.liveliness_lease = 2s};
   for (Topic topic : kAllTopics) {
-    if (topic_signals_liveliness(topic)) continue;
-    EXPECT_EQ(topic_qos(topic, run).liveliness_lease, 0ns) << topic_name(topic) << ": infinite by default";
+    EXPECT_EQ(topic_qos(topic, {}).liveliness_lease, 0ns) << topic_name(topic) << ": infinite by default";
+    EXPECT_EQ(topic_qos(topic, leased).liveliness_lease, 2s) << topic_name(topic);
   }
-  const QosOptions watched_data{.liveliness_lease = 2s, .data_liveliness_lease = 300ms};
-  EXPECT_EQ(topic_qos(Topic::Pose, watched_data).liveliness_lease, 300ms);
-  EXPECT_EQ(topic_qos(Topic::Progress, watched_data).liveliness_lease, 2s);
 }
 
 TEST(Qos, ReplyPartitionsAreCoveredByTheWildcard) {

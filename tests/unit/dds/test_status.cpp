@@ -33,7 +33,7 @@ TEST(Status, MatchedCountFollowsReadersComingAndGoing) {
 
 TEST(Status, DeadlineMissesAreCountedOnBothSidesWhenSet) {
   const std::int32_t domain = test_domain(17);
-  const QosOptions wall{.deadline = 20ms, .liveliness_lease = 1s, .data_liveliness_lease = 1s};
+  const QosOptions wall{.deadline = 20ms, .liveliness_lease = 1s};
   Participant a(options(domain, "test/uav", wall));
   Participant b(options(domain, "test/wake", wall));
   Writer<Pose> writer(a);
@@ -74,12 +74,11 @@ TEST(Status, MismatchedDeadlinesAreReportedAsIncompatible) {
 
 TEST(Status, AKilledWriterProcessIsNoticedByLivelinessAndDeadline) {
   const std::int32_t domain = test_domain(16);
-  const QosOptions qos{.deadline = 50ms, .liveliness_lease = 300ms, .data_liveliness_lease = 300ms};
+  const QosOptions qos{.deadline = 50ms, .liveliness_lease = 300ms};
   Participant participant(options(domain, "test/watcher", qos));
   Reader<Pose> reader(participant);
   ChildProcess peer(peer_program(), {"publish-pose", "--domain", std::to_string(domain), "--id", "uav9",
-                                     "--period-ms", "10", "--deadline-ms", "50", "--lease-ms", "300",
-                                     "--data-lease-ms", "300"});
+                                     "--period-ms", "10", "--deadline-ms", "50", "--lease-ms", "300"});
   ASSERT_TRUE(reader.wait_for_matched(1, kDiscoveryTimeout));
   ASSERT_GE(take_until(reader, 5, 5s).size(), 5U);
   ASSERT_TRUE(eventually(2s, [&] { return reader.status().alive_writers == 1; }));

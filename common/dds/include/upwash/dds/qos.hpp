@@ -21,16 +21,12 @@ struct QosOptions {
   /// A writer whose process has not asserted liveliness for this long counts as
   /// lost (AUTOMATIC liveliness: asserted by the DDS stack, not the
   /// application, so a process blocked in a lockstep wait stays alive). Zero
-  /// means infinite. Applies to the topics every process writes at a low rate
-  /// and that tell its death (Progress, RunControl: topic_signals_liveliness()).
-  std::chrono::nanoseconds liveliness_lease{std::chrono::seconds{1}};
-  /// The same for every other topic (the per-tick data and AircraftInfo); zero,
-  /// infinite, by default. Fast DDS re-arms a timer, waking its event thread, on
-  /// every write to a topic with a finite lease: on the per-tick topics that was
-  /// one thread switch per sample, a fifth of a lockstep tick's cost. The services
-  /// notice a dead process by its silence on Progress and RunControl instead
-  /// (docs/PROTOCOL.md).
-  std::chrono::nanoseconds data_liveliness_lease{0};
+  /// means infinite, the default: Fast DDS re-arms a timer, waking its event
+  /// thread, on every write to a topic with a finite lease (on the per-tick
+  /// topics one thread switch per sample, a fifth of a lockstep tick's cost),
+  /// and did not report a killed process's writers lost anyway. The services
+  /// notice a dead process by its silence instead (docs/PROTOCOL.md).
+  std::chrono::nanoseconds liveliness_lease{0};
 };
 
 enum class Reliability { best_effort, reliable };

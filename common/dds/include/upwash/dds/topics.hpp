@@ -54,10 +54,6 @@ std::string_view type_name(Topic topic) noexcept;
 /// True when the topic's type has a @key (one instance per aircraft or participant).
 bool topic_is_keyed(Topic topic) noexcept;
 
-/// True for the topics that carry a process's liveliness (QosOptions::liveliness_lease):
-/// Progress and RunControl, which every process writes or the clock writes at a low rate.
-bool topic_signals_liveliness(Topic topic) noexcept;
-
 /// The partition a follower's DragReply travels in, so that the wake-field
 /// service's reply reaches only that follower's reader (not every client).
 /// A reader that wants every reply (the recorder) uses kAllReplyPartitions.

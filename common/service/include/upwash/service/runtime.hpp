@@ -28,8 +28,8 @@ enum class RunState {
   failed,       ///< a peer was lost after the start (already reported on stderr): exit 1
 };
 
-/// How often wait() takes RunControl, checks the peers and repeats Progress. RunControl is read
-/// here rather than through the wait set so that the hot path never pays for it.
+/// How often run()'s own thread takes RunControl, checks the clock's silence and runs the step.
+/// RunControl is read here rather than by a step_on() reader so that the hot path never pays for it.
 inline constexpr std::chrono::milliseconds kHousekeepingPeriod{25};
 /// After the start, a participant that has published nothing for this long is lost: every process
 /// repeats its Progress every 50 ms (kProgressRepeat), the clock its RunControl every
@@ -102,7 +102,7 @@ class ServiceRuntime {
   /// and does the housekeeping (RunControl, lost peers, Progress repeats, signals) in between,
   /// until the run is no longer running. Returns the final state. No step runs after it returns.
   RunState run(const Step& step, const Deadline& deadline = {});
-  /// The run state as of the last wait().
+  /// The run state (running until run() returns).
   [[nodiscard]] RunState state() const noexcept { return state_; }
   /// True once RunControl start was seen.
   [[nodiscard]] bool started() const noexcept { return started_; }
