@@ -90,20 +90,31 @@ std::vector<Msg> take_until(dds::Reader<Msg>& reader, std::size_t count, std::ch
   return got;
 }
 
+/// The readers an upwash-esc waits for before it says ready: its follower's (commands in its
+/// partition) and the recorder's (commands in every partition, states), plus Progress.
+struct EscPeers {
+  EscPeers(int domain, const std::string& follower_id)
+      : test({.domain_id = domain, .name = "test/esc-peers"}),
+        commands(test, dds::EndpointOptions{follower_partition(follower_id)}),
+        recorded_commands(test, dds::EndpointOptions{std::string(kAllFollowerPartitions)}),
+        states(test),
+        progress(test) {}
+  dds::Participant test;
+  dds::Reader<dds::EscCommand> commands;
+  dds::Reader<dds::EscCommand> recorded_commands;
+  dds::Reader<dds::EscState> states;
+  dds::Reader<dds::Progress> progress;
+};
+
 TEST(EscProcess, StepsLikeTheInProcessControllerDropsInvalidSamplesAndStopsOnSigterm) {
   const config::Scenario sc = config::paper_single_scenario();
   const config::FollowerSpec& f = sc.followers.front();
   constexpr int kDomain = 21;
   Child esc(UPWASH_ESC, {"--scenario", scenario().str(), "--domain", std::to_string(kDomain), "--id", f.id});
 
-  // Stand-ins for the follower (commands in its partition) and the recorder (every partition).
-  dds::Participant test({.domain_id = kDomain, .name = "test/follower"});
-  const dds::EndpointOptions mine{follower_partition(f.id)};
-  dds::Writer<dds::DragSample> samples(test, mine);
-  dds::Reader<dds::EscCommand> commands(test, mine);
-  dds::Reader<dds::EscCommand> recorded_commands(test, dds::EndpointOptions{std::string(kAllFollowerPartitions)});
-  dds::Reader<dds::EscState> states(test);
-  dds::Reader<dds::Progress> progress(test);
+  EscPeers peers(kDomain, f.id);
+  auto& [test, commands, recorded_commands, states, progress] = peers;
+  dds::Writer<dds::DragSample> samples(test, dds::EndpointOptions{follower_partition(f.id)});
 
   const std::vector<dds::Progress> ready = take_until(progress, 1, 20s);
   ASSERT_FALSE(ready.empty()) << "upwash-esc never said ready: " << esc.err();
@@ -156,14 +167,9 @@ TEST(PeerSilence, AServiceGivesUpWhenTheClockFallsSilentAfterTheStart) {
   const config::FollowerSpec& f = sc.followers.front();
   constexpr int kDomain = 22;
   Child esc(UPWASH_ESC, {"--scenario", scenario().str(), "--domain", std::to_string(kDomain), "--id", f.id});
-  // Stand-ins for the readers the ESC waits for, and for the clock.
-  dds::Participant test({.domain_id = kDomain, .name = "test/clock"});
-  dds::Reader<dds::EscCommand> commands(test, dds::EndpointOptions{follower_partition(f.id)});
-  dds::Reader<dds::EscCommand> recorded(test, dds::EndpointOptions{std::string(kAllFollowerPartitions)});
-  dds::Reader<dds::EscState> states(test);
-  dds::Reader<dds::Progress> progress(test);
-  dds::Writer<dds::RunControl> control(test);
-  ASSERT_FALSE(take_until(progress, 1, 20s).empty()) << "upwash-esc never said ready: " << esc.err();
+  EscPeers peers(kDomain, f.id);
+  dds::Writer<dds::RunControl> control(peers.test);  // playing the clock
+  ASSERT_FALSE(take_until(peers.progress, 1, 20s).empty()) << "upwash-esc never said ready: " << esc.err();
 
   // The clock repeats the start: the ESC goes on.
   const auto repeat_until = SteadyClock::now() + 2 * kPeerSilence;
