@@ -220,11 +220,11 @@ class ClockNode {
   std::vector<SteadyClock::time_point> heard_at_;  ///< when each participant's Progress last came
   std::vector<bool> lost_;  ///< reported as silent already
   service::ServiceRuntime rt_;
-  dds::Writer<dds::Tick> tick_writer_;
+  dds::Writer<dds::ClockTick> tick_writer_;
   dds::Writer<dds::RunControl> control_;
   dds::Reader<dds::Progress> progress_in_;
   std::vector<dds::Progress> progress_samples_;
-  dds::Tick tick_;
+  dds::ClockTick tick_;
   Phase phase_ = Phase::waiting;
   SteadyClock::time_point start_at_{};
   SteadyClock::time_point wall_start_{};

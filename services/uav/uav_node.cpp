@@ -50,18 +50,18 @@ class TickIntake {
   void take() {
     samples_.clear();
     reader_.take(samples_);
-    for (const dds::Tick& t : samples_) {
+    for (const dds::ClockTick& t : samples_) {
       const auto detail = [&] { return tick_text(t.tick); };
       if (!service::finite(t)) {
-        rt_.invalid().drop(Invalid::non_finite, dds::Topic::Tick, detail);
+        rt_.invalid().drop(Invalid::non_finite, dds::Topic::ClockTick, detail);
       } else if (t.final_tick != ticks_ - 1) {
-        rt_.invalid().drop(Invalid::mismatch, dds::Topic::Tick, [&] {
+        rt_.invalid().drop(Invalid::mismatch, dds::Topic::ClockTick, [&] {
           return "final tick " + std::to_string(t.final_tick) + ", the scenario's is " + std::to_string(ticks_ - 1);
         });
       } else if (t.tick >= ticks_) {
-        rt_.invalid().drop(Invalid::future_tick, dds::Topic::Tick, detail);
+        rt_.invalid().drop(Invalid::future_tick, dds::Topic::ClockTick, detail);
       } else if (t.tick < released_) {
-        rt_.invalid().drop(Invalid::past_tick, dds::Topic::Tick, detail);
+        rt_.invalid().drop(Invalid::past_tick, dds::Topic::ClockTick, detail);
       } else {
         released_ = t.tick + 1;
       }
@@ -72,9 +72,9 @@ class TickIntake {
 
  private:
   service::ServiceRuntime& rt_;
-  dds::Reader<dds::Tick> reader_;
+  dds::Reader<dds::ClockTick> reader_;
   std::uint64_t ticks_;
-  std::vector<dds::Tick> samples_;
+  std::vector<dds::ClockTick> samples_;
   std::uint64_t released_ = 0;
 };
 

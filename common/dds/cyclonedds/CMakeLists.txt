@@ -12,7 +12,6 @@ target_include_directories(upwash_dds_wire_cyclonedds SYSTEM PUBLIC ${CMAKE_CURR
 set_target_properties(upwash_dds_wire_cyclonedds PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 target_sources(upwash_dds PRIVATE
-  convert.cpp
   endpoints.cpp
   glue.cpp
   participant.cpp

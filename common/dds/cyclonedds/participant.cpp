@@ -90,7 +90,7 @@ std::string reason(dds_return_t code) { return dds_strretcode(code); }
 
 const dds_topic_descriptor_t& topic_descriptor(Topic topic) {
   switch (topic) {
-#define UPWASH_CYCLONEDDS_DESCRIPTOR_CASE(Msg, Idl) \
+#define UPWASH_CYCLONEDDS_DESCRIPTOR_CASE(Msg) \
   case Topic::Msg:                                  \
     return Wire<Msg>::descriptor();
     UPWASH_DDS_FOR_EACH_MESSAGE(UPWASH_CYCLONEDDS_DESCRIPTOR_CASE)

@@ -27,7 +27,6 @@ target_link_libraries(upwash_dds_wire_fastdds PUBLIC fastcdr fastrtps)
 set_target_properties(upwash_dds_wire_fastdds PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 target_sources(upwash_dds PRIVATE
-  convert.cpp
   endpoints.cpp
   glue.cpp
   participant.cpp

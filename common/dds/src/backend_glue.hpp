@@ -17,6 +17,7 @@
 #include <utility>
 
 #include "internal.hpp"
+#include "through_wire.hpp"
 #include "upwash/dds/participant.hpp"
 #include "upwash/dds/reader.hpp"
 #include "upwash/dds/waitset.hpp"
@@ -120,9 +121,17 @@ std::optional<Msg> Reader<Msg>::take_one() {
   return std::move(out.front());
 }
 
-#define UPWASH_DDS_INSTANTIATE(Msg, Idl) \
-  template class Writer<Msg>;            \
-  template class Reader<Msg>;
+template <class Msg>
+Msg detail::through_wire(const Msg& sample) {
+  typename detail::Wire<Msg>::type wire{};
+  detail::to_wire(sample, wire);
+  return detail::from_wire(wire);
+}
+
+#define UPWASH_DDS_INSTANTIATE(Msg) \
+  template class Writer<Msg>;       \
+  template class Reader<Msg>;       \
+  template Msg detail::through_wire(const Msg&);
 UPWASH_DDS_FOR_EACH_MESSAGE(UPWASH_DDS_INSTANTIATE)
 #undef UPWASH_DDS_INSTANTIATE
 

@@ -79,7 +79,7 @@ constexpr std::array<TopicRow, kTopicCount> kTopicTable = {{
     // that joins late gets the current tick at once instead of waiting for the
     // next one (it drops the older ones as ticks from the past). Depth 8: the
     // clock never runs more than one tick ahead of the slowest participant.
-    {Topic::Tick, "upwash/Tick", "upwash::msg::ClockTick", false,
+    {Topic::ClockTick, "upwash/Tick", "upwash::msg::ClockTick", false,
      Reliability::reliable, Durability::transient_local, 8, true},
     // "I finished tick k", one instance per participant. The clock advances
     // only when every participant has reported, so a lost report stalls the

@@ -31,9 +31,12 @@ add_executable(upwash_dds_tests
   test_profile.cpp
   test_qos.cpp
   test_roundtrip.cpp
+  test_schema.cpp
   test_status.cpp
   test_waitset.cpp)
 target_link_libraries(upwash_dds_tests PRIVATE upwash::dds GTest::gtest_main)
+# test_schema.cpp calls the backend's converters through src/through_wire.hpp.
+target_include_directories(upwash_dds_tests PRIVATE ${_upwash_root}/common/dds/src)
 target_compile_definitions(upwash_dds_tests PRIVATE
   UPWASH_DDS_PEER="$<TARGET_FILE:upwash_dds_peer>"
   UPWASH_DEPLOY_DDS_DIR="${_deploy_dds}"
@@ -65,6 +68,7 @@ endfunction()
 # Default vendor configuration, multicast discovery on lo inside the namespace.
 upwash_add_dds_test(dds.qos        "Qos.*")
 upwash_add_dds_test(dds.roundtrip  "RoundTrip.*")
+upwash_add_dds_test(dds.schema     "Schema.*")
 upwash_add_dds_test(dds.instances  "Instances.*")
 upwash_add_dds_test(dds.durability "Durability.*")
 upwash_add_dds_test(dds.status     "Status.*")

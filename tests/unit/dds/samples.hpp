@@ -12,7 +12,7 @@ namespace upwash::dds::testing {
 /// Calls f.template operator()<Msg>() for every message type.
 template <class F>
 void for_each_message(F&& f) {
-#define UPWASH_TEST_VISIT(Msg, Idl) f.template operator()<Msg>();
+#define UPWASH_TEST_VISIT(Msg) f.template operator()<Msg>();
   UPWASH_DDS_FOR_EACH_MESSAGE(UPWASH_TEST_VISIT)
 #undef UPWASH_TEST_VISIT
 }
@@ -67,7 +67,7 @@ inline EscState make_sample<EscState>(int s) {
           {value(s, 7), value(s, 8), value(s, 9), value(s, 10)}};
 }
 template <>
-inline Tick make_sample<Tick>(int s) {
+inline ClockTick make_sample<ClockTick>(int s) {
   return {tick(s), value(s, 1), tick(s) * 2};
 }
 template <>

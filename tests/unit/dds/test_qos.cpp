@@ -22,7 +22,7 @@ TEST(Qos, EveryTopicHasItsOwnNameAndTheQualifiedIdlTypeName) {
     EXPECT_EQ(std::string(type_name(topic)).rfind("upwash::msg::", 0), 0U) << type_name(topic);
   }
   EXPECT_EQ(topic_name(topic_of<Pose>), "upwash/Pose");
-  EXPECT_EQ(type_name(topic_of<Tick>), "upwash::msg::ClockTick");
+  EXPECT_EQ(type_name(topic_of<ClockTick>), "upwash::msg::ClockTick");
 }
 
 TEST(Qos, EveryTopicIsReliableKeepLastWithRoomForManyAircraft) {
@@ -52,7 +52,7 @@ TEST(Qos, RequestTopicsAreKeyedByFollower) {
   EXPECT_TRUE(topic_is_keyed(Topic::DragRequest));
   EXPECT_TRUE(topic_is_keyed(Topic::DragReply));
   EXPECT_TRUE(topic_is_keyed(Topic::EscCommand));
-  EXPECT_FALSE(topic_is_keyed(Topic::Tick));
+  EXPECT_FALSE(topic_is_keyed(Topic::ClockTick));
 }
 
 TEST(Qos, DeadlineIsOffUnlessTheDeploymentSetsOneAndOnlyForPerTickTopics) {

@@ -17,15 +17,15 @@ using Clock = std::chrono::steady_clock;
 TEST(WaitSet, ReaderWaitTimesOutThenSeesData) {
   const std::int32_t domain = test_domain(19);
   Participant p(options(domain, "test/p"));
-  Writer<Tick> writer(p);
-  Reader<Tick> reader(p);
+  Writer<ClockTick> writer(p);
+  Reader<ClockTick> reader(p);
   ASSERT_TRUE(writer.wait_for_matched(1, kDiscoveryTimeout));
   const auto start = Clock::now();
   EXPECT_FALSE(reader.wait(50ms));
   EXPECT_GE(Clock::now() - start, 45ms);
-  writer.write(make_sample<Tick>(1));
+  writer.write(make_sample<ClockTick>(1));
   EXPECT_TRUE(reader.wait(2s));
-  EXPECT_EQ(reader.take_one(), make_sample<Tick>(1));
+  EXPECT_EQ(reader.take_one(), make_sample<ClockTick>(1));
   EXPECT_FALSE(reader.take_one().has_value());
 }
 
@@ -33,9 +33,9 @@ TEST(WaitSet, WakesForAnyAttachedReaderAndCountsTheReadyOnes) {
   const std::int32_t domain = test_domain(19);
   Participant service(options(domain, "test/service"));
   Participant peer(options(domain, "test/peer"));
-  Reader<Tick> ticks(service);
+  Reader<ClockTick> ticks(service);
   Reader<EscCommand> commands(service);
-  Writer<Tick> tick_writer(peer);
+  Writer<ClockTick> tick_writer(peer);
   Writer<EscCommand> command_writer(peer);
   ASSERT_TRUE(tick_writer.wait_for_matched(1, kDiscoveryTimeout));
   ASSERT_TRUE(command_writer.wait_for_matched(1, kDiscoveryTimeout));
@@ -51,7 +51,7 @@ TEST(WaitSet, WakesForAnyAttachedReaderAndCountsTheReadyOnes) {
   EXPECT_EQ(commands.take().size(), 1U);
   EXPECT_TRUE(ticks.take().empty());
 
-  tick_writer.write(make_sample<Tick>(1));
+  tick_writer.write(make_sample<ClockTick>(1));
   command_writer.write(make_sample<EscCommand>(2));
   EXPECT_TRUE(eventually(2s, [&] { return waitset.wait(0ms) == 2U; }));
   EXPECT_EQ(ticks.take().size(), 1U);
@@ -59,14 +59,14 @@ TEST(WaitSet, WakesForAnyAttachedReaderAndCountsTheReadyOnes) {
   EXPECT_EQ(waitset.wait(0ms), 0U);
 
   waitset.detach(ticks);
-  tick_writer.write(make_sample<Tick>(2));
+  tick_writer.write(make_sample<ClockTick>(2));
   ASSERT_TRUE(ticks.wait(2s));
   EXPECT_EQ(waitset.wait(30ms), 0U) << "a detached reader must not wake the wait set";
 }
 
 TEST(WaitSet, WakeReturnsABlockedWaitAtOnce) {
   Participant service(options(test_domain(19), "test/waker"));
-  Reader<Tick> ticks(service);
+  Reader<ClockTick> ticks(service);
   WaitSet waitset(service);
   waitset.attach(ticks);
   const auto start = Clock::now();
@@ -85,7 +85,7 @@ TEST(WaitSet, AReaderDestroyedWhileAttachedDetachesItself) {
   Participant service(options(domain, "test/service-2"));
   Participant peer(options(domain, "test/peer-2"));
   WaitSet waitset(service);
-  auto ticks = std::make_unique<Reader<Tick>>(service);
+  auto ticks = std::make_unique<Reader<ClockTick>>(service);
   Reader<EscCommand> commands(service);
   waitset.attach(*ticks);
   waitset.attach(commands);
@@ -99,14 +99,14 @@ TEST(WaitSet, AReaderDestroyedWhileAttachedDetachesItself) {
 
 TEST(WaitSet, AWaitSetDestroyedBeforeItsReadersLeavesThemUsable) {
   Participant service(options(test_domain(19), "test/service-3"));
-  Reader<Tick> ticks(service);
+  Reader<ClockTick> ticks(service);
   {
     WaitSet waitset(service);
     waitset.attach(ticks);
   }
-  Writer<Tick> writer(service);
+  Writer<ClockTick> writer(service);
   ASSERT_TRUE(writer.wait_for_matched(1, kDiscoveryTimeout));
-  writer.write(make_sample<Tick>(3));
+  writer.write(make_sample<ClockTick>(3));
   EXPECT_TRUE(ticks.wait(2s));
   EXPECT_EQ(ticks.take().size(), 1U);
 }

@@ -20,10 +20,10 @@ ServiceContext context(std::int32_t domain) {
 
 TEST(ServiceRuntime, TheStepRunsAtOnceThenOnDataOnAVendorThreadAndEndsTheRunWhenItSaysSo) {
   ServiceRuntime rt(context(13), "test/runtime");
-  dds::Reader<dds::Tick> ticks(rt.participant());
+  dds::Reader<dds::ClockTick> ticks(rt.participant());
   rt.step_on(ticks);
   dds::Participant peer({.domain_id = 13, .name = "test/peer"});
-  dds::Writer<dds::Tick> writer(peer);
+  dds::Writer<dds::ClockTick> writer(peer);
   ASSERT_TRUE(writer.wait_for_matched(1, 5s));
 
   int steps = 0;  // touched by the step only, which never runs on two threads at once
@@ -40,7 +40,7 @@ TEST(ServiceRuntime, TheStepRunsAtOnceThenOnDataOnAVendorThreadAndEndsTheRunWhen
   const RunState end = rt.run([&] {
     ++steps;
     if (std::this_thread::get_id() != caller) other_thread = true;
-    for (const dds::Tick& t : ticks.take()) last_tick = t.tick;
+    for (const dds::ClockTick& t : ticks.take()) last_tick = t.tick;
     return last_tick < 3;
   });
   feeder.join();

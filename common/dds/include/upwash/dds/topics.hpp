@@ -12,21 +12,21 @@ namespace upwash::dds {
 
 /// One enumerator per topic, named after its message type.
 enum class Topic {
-#define UPWASH_DDS_TOPIC_ENUMERATOR(Msg, Idl) Msg,
+#define UPWASH_DDS_TOPIC_ENUMERATOR(Msg) Msg,
   UPWASH_DDS_FOR_EACH_MESSAGE(UPWASH_DDS_TOPIC_ENUMERATOR)
 #undef UPWASH_DDS_TOPIC_ENUMERATOR
 };
 
 /// Number of topics.
 inline constexpr std::size_t kTopicCount = 0
-#define UPWASH_DDS_COUNT_TOPIC(Msg, Idl) +1
+#define UPWASH_DDS_COUNT_TOPIC(Msg) +1
     UPWASH_DDS_FOR_EACH_MESSAGE(UPWASH_DDS_COUNT_TOPIC)
 #undef UPWASH_DDS_COUNT_TOPIC
     ;
 
 /// Every topic, in declaration order.
 inline constexpr std::array<Topic, kTopicCount> kAllTopics = {
-#define UPWASH_DDS_TOPIC_LIST(Msg, Idl) Topic::Msg,
+#define UPWASH_DDS_TOPIC_LIST(Msg) Topic::Msg,
     UPWASH_DDS_FOR_EACH_MESSAGE(UPWASH_DDS_TOPIC_LIST)
 #undef UPWASH_DDS_TOPIC_LIST
 };
@@ -35,7 +35,7 @@ inline constexpr std::array<Topic, kTopicCount> kAllTopics = {
 /// defined for types that are not messages.
 template <class Msg>
 struct TopicOf;
-#define UPWASH_DDS_TOPIC_OF(Msg, Idl) \
+#define UPWASH_DDS_TOPIC_OF(Msg) \
   template <>                         \
   struct TopicOf<Msg> {               \
     static constexpr Topic value = Topic::Msg; \
