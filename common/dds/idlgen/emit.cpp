@@ -1,12 +1,8 @@
 // Schema -> C++ text: the project's message structs, the finite-value checks,
 // a field visitor for tests, and both vendors' converters.
 //
-// The naming rule (also in idl/upwash.idl's header comment): a C++ type or
-// field takes its IDL name; the message module (upwash::msg) becomes the
-// namespace upwash::dds and a module inside it a namespace inside that; an
-// enumerator drops its prefix up to the first '_' and is lower-cased
-// (ROLE_LEADER -> AircraftRole::leader); `typedef string<N> Name` gives
-// kMaxNameLength = N.
+// The naming rule (IDL name -> C++ name) is written down in idl/upwash.idl's
+// header comment; enumerator_name() and the namespace below implement it.
 #include <cctype>
 #include <string>
 

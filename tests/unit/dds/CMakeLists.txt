@@ -90,3 +90,8 @@ add_test(NAME dds.loopback_profile.stays_on_lo
          COMMAND ${UPWASH_NETNS_RUN} ${CMAKE_CURRENT_SOURCE_DIR}/stays_on_loopback.sh
                  $<TARGET_FILE:upwash_dds_tests> ${_profile_variable} ${_profile_value})
 set_tests_properties(dds.loopback_profile.stays_on_lo PROPERTIES LABELS "dds" TIMEOUT 60)
+# The idlc plugin (common/dds/idlgen) refuses, with FILE:LINE, what it cannot map.
+add_test(NAME dds.idlgen.refusals
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/idlgen/test_refusals.sh ${UPWASH_IDLC} $<TARGET_FILE:upwash_idlgen>
+                 ${CMAKE_CURRENT_SOURCE_DIR}/idlgen)
+set_tests_properties(dds.idlgen.refusals PROPERTIES LABELS "dds" TIMEOUT 60)
