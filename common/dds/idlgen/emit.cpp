@@ -4,7 +4,9 @@
 // The naming rule (IDL name -> C++ name) is written down in idl/upwash.idl's
 // header comment; enumerator_name() and the namespace below implement it.
 #include <cctype>
+#include <functional>
 #include <string>
+#include <vector>
 
 #include "schema.hpp"
 
@@ -177,74 +179,83 @@ std::string emit_fields(const Schema& schema, const std::string& idl_name) {
   return out;
 }
 
-std::string emit_fastdds_convert(const Schema& schema, const std::string& idl_name) {
-  std::string out = header(idl_name, "Fast DDS backend: project structs <-> fastddsgen classes, one pair per message.");
+namespace {
+
+/// One vendor's spelling of the conversions, field by field.
+struct Spelling {
+  std::string what;                                                        ///< the file's first comment line
+  std::function<std::string(const std::string&)> wire_name;                ///< IDL type name -> vendor type
+  std::function<std::string(const Message&, const Field&)> to_statement;   ///< `to.x = from.x;` in to_wire
+  std::function<std::string(const Field&)> from_expression;                ///< the value of `.x` in from_wire
+};
+
+/// to_wire(const Msg&, Wire&) and `Msg from_wire(const Wire&)` for every message, spelled for one vendor.
+std::string emit_converters(const Schema& schema, const std::string& idl_name, const Spelling& spelling) {
+  std::string out = header(idl_name, spelling.what);
   out += "#include \"wire.hpp\"\n\nnamespace upwash::dds::detail {\n";
   for (const Message& m : schema.messages) {
-    const std::string wire = fastdds_name(schema, m.name);
+    const std::string wire = spelling.wire_name(m.name);
     out += "\nvoid to_wire(const " + m.name + "& from, " + wire + "& to) {\n";
-    for (const Field& f : m.fields) {
-      switch (f.kind) {
-        case FieldKind::bounded_string:
-          out += "  set_bounded(to." + f.name + "(), from." + f.name + ", " + quoted_field(m, f) + ");\n";
-          break;
-        case FieldKind::enumeration:
-          out += "  to." + f.name + "(static_cast<" + fastdds_name(schema, f.enum_name) + ">(from." + f.name + "));\n";
-          break;
-        default: out += "  to." + f.name + "(from." + f.name + ");\n";
-      }
-    }
+    for (const Field& f : m.fields) out += "  " + spelling.to_statement(m, f) + "\n";
     out += "}\n\n" + m.name + " from_wire(const " + wire + "& from) {\n  return {";
     std::vector<std::string> inits;
-    for (const Field& f : m.fields) {
-      switch (f.kind) {
-        case FieldKind::bounded_string: inits.push_back("." + f.name + " = from." + f.name + "().to_string()"); break;
-        case FieldKind::enumeration:
-          inits.push_back("." + f.name + " = static_cast<" + f.enum_name + ">(from." + f.name + "())");
-          break;
-        default: inits.push_back("." + f.name + " = from." + f.name + "()");
-      }
-    }
+    for (const Field& f : m.fields) inits.push_back("." + f.name + " = " + spelling.from_expression(f));
     out += join(inits, ",\n          ") + "};\n}\n";
   }
   out += "\n}  // namespace upwash::dds::detail\n";
   return out;
 }
 
+}  // namespace
+
+std::string emit_fastdds_convert(const Schema& schema, const std::string& idl_name) {
+  const auto wire_name = [&](const std::string& name) { return fastdds_name(schema, name); };
+  return emit_converters(
+      schema, idl_name,
+      {.what = "Fast DDS backend: project structs <-> fastddsgen classes, one pair per message.",
+       .wire_name = wire_name,
+       .to_statement =
+           [&](const Message& m, const Field& f) -> std::string {
+             switch (f.kind) {
+               case FieldKind::bounded_string:
+                 return "set_bounded(to." + f.name + "(), from." + f.name + ", " + quoted_field(m, f) + ");";
+               case FieldKind::enumeration:
+                 return "to." + f.name + "(static_cast<" + wire_name(f.enum_name) + ">(from." + f.name + "));";
+               default: return "to." + f.name + "(from." + f.name + ");";
+             }
+           },
+       .from_expression = [](const Field& f) -> std::string {
+         switch (f.kind) {
+           case FieldKind::bounded_string: return "from." + f.name + "().to_string()";
+           case FieldKind::enumeration: return "static_cast<" + f.enum_name + ">(from." + f.name + "())";
+           default: return "from." + f.name + "()";
+         }
+       }});
+}
+
 std::string emit_cyclonedds_convert(const Schema& schema, const std::string& idl_name) {
-  std::string out = header(idl_name, "Cyclone DDS backend: project structs <-> idlc structs, one pair per message.");
-  out += "#include \"wire.hpp\"\n\nnamespace upwash::dds::detail {\n";
-  for (const Message& m : schema.messages) {
-    const std::string wire = cyclonedds_name(schema, m.name);
-    out += "\nvoid to_wire(const " + m.name + "& from, " + wire + "& to) {\n";
-    for (const Field& f : m.fields) {
-      if (f.kind == FieldKind::bounded_string) {
-        out += "  set_bounded(to." + f.name + ", from." + f.name + ", " + quoted_field(m, f) + ");\n";
-      } else if (f.array_size != 0) {
-        out += "  set_array(to." + f.name + ", from." + f.name + ");\n";
-      } else if (f.kind == FieldKind::enumeration) {
-        out += "  to." + f.name + " = static_cast<" + cyclonedds_name(schema, f.enum_name) + ">(from." + f.name + ");\n";
-      } else {
-        out += "  to." + f.name + " = from." + f.name + ";\n";
-      }
-    }
-    out += "}\n\n" + m.name + " from_wire(const " + wire + "& from) {\n  return {";
-    std::vector<std::string> inits;
-    for (const Field& f : m.fields) {
-      if (f.kind == FieldKind::bounded_string) {
-        inits.push_back("." + f.name + " = get_bounded(from." + f.name + ")");
-      } else if (f.array_size != 0) {
-        inits.push_back("." + f.name + " = get_array(from." + f.name + ")");
-      } else if (f.kind == FieldKind::enumeration) {
-        inits.push_back("." + f.name + " = static_cast<" + f.enum_name + ">(from." + f.name + ")");
-      } else {
-        inits.push_back("." + f.name + " = from." + f.name);
-      }
-    }
-    out += join(inits, ",\n          ") + "};\n}\n";
-  }
-  out += "\n}  // namespace upwash::dds::detail\n";
-  return out;
+  const auto wire_name = [&](const std::string& name) { return cyclonedds_name(schema, name); };
+  return emit_converters(
+      schema, idl_name,
+      {.what = "Cyclone DDS backend: project structs <-> idlc structs, one pair per message.",
+       .wire_name = wire_name,
+       .to_statement =
+           [&](const Message& m, const Field& f) -> std::string {
+             if (f.kind == FieldKind::bounded_string) {
+               return "set_bounded(to." + f.name + ", from." + f.name + ", " + quoted_field(m, f) + ");";
+             }
+             if (f.array_size != 0) return "set_array(to." + f.name + ", from." + f.name + ");";
+             if (f.kind == FieldKind::enumeration) {
+               return "to." + f.name + " = static_cast<" + wire_name(f.enum_name) + ">(from." + f.name + ");";
+             }
+             return "to." + f.name + " = from." + f.name + ";";
+           },
+       .from_expression = [](const Field& f) -> std::string {
+         if (f.kind == FieldKind::bounded_string) return "get_bounded(from." + f.name + ")";
+         if (f.array_size != 0) return "get_array(from." + f.name + ")";
+         if (f.kind == FieldKind::enumeration) return "static_cast<" + f.enum_name + ">(from." + f.name + ")";
+         return "from." + f.name;
+       }});
 }
 
 }  // namespace upwash::idlgen
