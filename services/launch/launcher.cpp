@@ -1,17 +1,19 @@
 #include "launcher.hpp"
 
 #include "upwash/dds/participant.hpp"
+#include "upwash/service/names.hpp"
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <csignal>
 #include <cstdio>
 #include <cstring>
 #include <fcntl.h>
 #include <fstream>
-#include <iostream>
 #include <poll.h>
+#include <stdexcept>
 #include <sys/wait.h>
 #include <thread>
 #include <unistd.h>
@@ -136,159 +138,167 @@ void print_summary_table(const nlohmann::json& summary) {
   }
 }
 
-}  // namespace
+/// The clock's stdout, read through a pipe: copied to a log, its "progress DONE/TICKS" lines shown.
+class ClockOutput {
+ public:
+  ClockOutput(const std::filesystem::path& log, unsigned long total_ticks) : log_(log), total_ticks_(total_ticks) {
+    if (pipe(fds_) != 0) throw std::runtime_error("pipe failed");
+    fcntl(fds_[0], F_SETFD, FD_CLOEXEC);
+    fcntl(fds_[1], F_SETFD, FD_CLOEXEC);  // dup2 in the child clears it on its stdout copy
+  }
+  ~ClockOutput() {
+    close(fds_[0]);
+    close(fds_[1]);
+  }
+  ClockOutput(const ClockOutput&) = delete;
+  ClockOutput& operator=(const ClockOutput&) = delete;
 
-std::vector<ChildProcess> plan_processes(const config::Scenario& sc, const LaunchOptions& o) {
-  const std::filesystem::path bin = o.bin_dir.empty() ? default_bin_dir() : o.bin_dir;
-  const std::string domain = std::to_string(o.domain_id), shards = std::to_string(o.shards);
-  auto exe = [&](const char* folder, const char* name) { return (bin / "services" / folder / name).string(); };
-  auto base = [&](const char* folder, const char* name) {
-    return std::vector<std::string>{exe(folder, name), "--scenario", o.scenario_path, "--domain", domain};
-  };
-  std::vector<ChildProcess> plan;
-  auto add = [&](std::string name, std::vector<std::string> argv) {
-    ChildProcess c;
-    c.name = std::move(name);
-    c.argv = std::move(argv);
-    plan.push_back(std::move(c));
-  };
-  std::vector<std::string> recorder = base("recorder", "upwash-recorder");
-  recorder.insert(recorder.end(), {"--out", o.out_dir.string()});
-  add("recorder", recorder);
-  for (int i = 0; i < o.shards; ++i) {
-    std::vector<std::string> wake = base("wake_field", "upwash-wake");
-    wake.insert(wake.end(), {"--shard", std::to_string(i), "--shards", shards});
-    add("wake/" + std::to_string(i), wake);
-  }
-  for (const config::FollowerSpec& f : sc.followers) {
-    std::vector<std::string> esc = base("esc", "upwash-esc");
-    esc.insert(esc.end(), {"--id", f.id});
-    add("esc/" + f.id, esc);
-  }
-  std::vector<std::string> ids{sc.leader.id};
-  for (const config::FollowerSpec& f : sc.followers) ids.push_back(f.id);
-  for (const std::string& id : ids) {
-    std::vector<std::string> uav = base("uav", "upwash-uav");
-    uav.insert(uav.end(), {"--id", id});
-    if (auto it = o.faults.find("uav/" + id); it != o.faults.end()) uav.insert(uav.end(), {"--fault", it->second});
-    add("uav/" + id, uav);
-  }
-  std::vector<std::string> clock = base("clock", "upwash-clock");
-  clock.insert(clock.end(), {"--shards", shards});
-  add("clock", clock);
-  if (o.reverse_order) std::reverse(plan.begin(), plan.end());
-  for (ChildProcess& c : plan)
-    if (auto it = o.late_s.find(c.name); it != o.late_s.end()) c.start_delay_s = it->second;
-  return plan;
-}
+  /// The end the clock writes its stdout to.
+  [[nodiscard]] int write_end() const noexcept { return fds_[1]; }
 
-int run_launch(const LaunchOptions& given) {
+  /// Waits up to `timeout_ms` for the clock's output and handles every whole line of it.
+  void read(int timeout_ms, Clock::time_point t0) {
+    pollfd pfd{fds_[0], POLLIN, 0};
+    if (poll(&pfd, 1, timeout_ms) <= 0 || !(pfd.revents & POLLIN)) return;
+    char buf[4096];
+    const ssize_t n = ::read(fds_[0], buf, sizeof buf);
+    if (n > 0) pending_.append(buf, static_cast<std::size_t>(n));
+    for (std::size_t nl; (nl = pending_.find('\n')) != std::string::npos; pending_.erase(0, nl + 1)) {
+      const std::string line = pending_.substr(0, nl);
+      log_ << line << "\n";
+      unsigned long a = 0, b = 0;
+      if (std::sscanf(line.c_str(), "progress %lu/%lu", &a, &b) == 2) {
+        done_ticks_ = a;
+        total_ticks_ = b;
+        progress_.update(done_ticks_, total_ticks_, seconds_since(t0));
+      }
+    }
+  }
+
+  /// Ends the progress line.
+  void finish() { progress_.finish(); }
+  /// "tick DONE/TICKS" as last reported.
+  [[nodiscard]] std::string ticks_text() const {
+    return "tick " + std::to_string(done_ticks_) + "/" + std::to_string(total_ticks_);
+  }
+
+ private:
+  int fds_[2] = {-1, -1};
+  std::ofstream log_;
+  ProgressLine progress_;
+  std::string pending_;
+  unsigned long done_ticks_ = 0;
+  unsigned long total_ticks_;
+};
+
+/// Refuses --late delays below zero; fills in the domain, the absolute scenario path and the
+/// run folder's logs/ (created).
+LaunchOptions resolve_options(const LaunchOptions& given) {
   LaunchOptions o = given;
-  const config::Scenario sc = config::load_scenario(o.scenario_path);  // refuse a bad file before starting anything
   for (const auto& [name, delay] : o.late_s)
     if (!(delay >= 0.0)) throw std::invalid_argument("--late " + name + ": delay must be >= 0");
   if (o.domain_id < 0) o.domain_id = 10 + static_cast<int>(getpid() % 200);
   o.scenario_path = std::filesystem::absolute(o.scenario_path).string();
   std::filesystem::create_directories(o.out_dir / "logs");
+  return o;
+}
 
-  // Every process gets the loopback-only profile unless the user chose one (DDS-NOTES: default
-  // discovery multicasts on every interface).
+/// Sets the vendor's profile variable that every child inherits: the loopback-only profile
+/// unless the user chose one (DDS-NOTES: default discovery multicasts on every interface).
+void select_dds_profile(const std::string& profile) {
   const std::string variable(dds::vendor_profile_variable());
-  if (o.profile == "none") {
+  if (profile == "none") {
     unsetenv(variable.c_str());
-  } else if (!o.profile.empty()) {
-    setenv(variable.c_str(), dds::vendor_profile_value(std::filesystem::absolute(o.profile).string()).c_str(), 1);
+  } else if (!profile.empty()) {
+    setenv(variable.c_str(), dds::vendor_profile_value(std::filesystem::absolute(profile).string()).c_str(), 1);
   } else if (std::getenv(variable.c_str()) == nullptr) {
     const std::filesystem::path shipped =
         std::filesystem::path(UPWASH_DDS_PROFILE_DIR) / (std::string(dds::vendor_name()) + "-loopback.xml");
     setenv(variable.c_str(), dds::vendor_profile_value(shipped.string()).c_str(), 1);
   }
+}
 
-  std::vector<ChildProcess> children = plan_processes(sc, o);
-  for (const auto& [name, unused] : o.late_s) {
-    bool known = false;
-    for (const ChildProcess& c : children) known |= c.name == name;
-    if (!known) throw std::invalid_argument("--late " + name + ": no such process in this run");
+/// Refuses a --late or --fault for a process the run does not have, and a program not built.
+void check_plan(const std::vector<ChildProcess>& children, const LaunchOptions& o) {
+  auto find = [&](const std::string& name) {
+    return std::find_if(children.begin(), children.end(), [&](const ChildProcess& c) { return c.name == name; });
+  };
+  for (const auto& [name, unused] : o.late_s)
+    if (find(name) == children.end()) throw std::invalid_argument("--late " + name + ": no such process in this run");
+  for (const auto& [name, unused] : o.faults) {
+    const auto it = find(name);
+    if (it == children.end() || it->program != service::Program::uav)
+      throw std::invalid_argument("--fault " + name + ": faults are for uav/ID only, ID an aircraft of this run");
   }
-  for (const auto& [name, unused] : o.faults)
-    if (name.rfind("uav/", 0) != 0) throw std::invalid_argument("--fault " + name + ": faults are for uav/ID only");
   for (const ChildProcess& c : children)
     if (access(c.argv[0].c_str(), X_OK) != 0) throw std::runtime_error(c.argv[0] + ": not built (is UPWASH_BUILD_DDS on?)");
+}
 
-  const double timeout_s = o.timeout_s > 0 ? o.timeout_s
-                           : sc.clock == config::ClockMode::Wall ? sc.duration_s + 60.0
-                                                                  : 60.0 + static_cast<double>(sc.ticks()) / 200.0;
-  std::fprintf(stderr, "[launch] %s: %zu processes on DDS domain %d (%s), run folder %s\n", sc.name.c_str(),
-               children.size(), o.domain_id, std::string(dds::vendor_name()).c_str(), o.out_dir.c_str());
+/// How long the run may take: the user's --timeout, else from the scenario's length.
+double run_timeout_s(const config::Scenario& sc, const LaunchOptions& o) {
+  if (o.timeout_s > 0) return o.timeout_s;
+  return sc.clock == config::ClockMode::Wall ? sc.duration_s + 60.0 : 60.0 + static_cast<double>(sc.ticks()) / 200.0;
+}
 
-  int clock_pipe[2] = {-1, -1};
-  if (pipe(clock_pipe) != 0) throw std::runtime_error("pipe failed");
-  fcntl(clock_pipe[0], F_SETFD, FD_CLOEXEC);
-  fcntl(clock_pipe[1], F_SETFD, FD_CLOEXEC);  // dup2 in the child clears it on its stdout copy
+/// Starts every child whose delay has passed; the clock's stdout goes to `clock_stdout`.
+void start_due(std::vector<ChildProcess>& children, const std::filesystem::path& logs, int clock_stdout,
+               double now_s) {
+  for (ChildProcess& c : children)
+    if (c.pid < 0 && now_s >= c.start_delay_s)
+      start(c, logs / log_name(c.name), c.program == service::Program::clock ? clock_stdout : -1);
+}
+
+/// Reaps what has ended; returns why the run failed ("" if nothing failed) and sets `all_done`
+/// when every child has been started and has exited.
+std::string check_children(std::vector<ChildProcess>& children, bool& all_done) {
+  std::string failure;
+  all_done = true;
+  for (ChildProcess& c : children) {
+    if (c.pid < 0) {
+      all_done = false;
+      continue;
+    }
+    reap(c, false);
+    all_done &= c.finished;
+    if (c.finished && c.exit_code != 0 && failure.empty())
+      failure = c.name + " (pid " + std::to_string(c.pid) + ") failed: " + describe_status(c.exit_code);
+  }
+  return failure;
+}
+
+/// Starts the children as their delays pass and watches them until every one has exited 0, one
+/// has failed, a signal came or `timeout_s` passed since `t0`; then stops the rest. Returns ""
+/// or why the run failed.
+std::string supervise(std::vector<ChildProcess>& children, const std::filesystem::path& logs, double timeout_s,
+                      unsigned long total_ticks, Clock::time_point t0) {
+  ClockOutput clock(logs / "clock.stdout.log", total_ticks);
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
   std::signal(SIGPIPE, SIG_IGN);
-
-  const auto t0 = Clock::now();
-  std::ofstream clock_log(o.out_dir / "logs" / "clock.stdout.log");
-  ProgressLine progress;
-  std::string pending;
   std::string failure;
-  unsigned long done_ticks = 0, total_ticks = sc.ticks();
   for (;;) {
-    const double now_s = seconds_since(t0);
-    for (ChildProcess& c : children)
-      if (c.pid < 0 && now_s >= c.start_delay_s)
-        start(c, o.out_dir / "logs" / log_name(c.name), c.name == "clock" ? clock_pipe[1] : -1);
-
-    pollfd pfd{clock_pipe[0], POLLIN, 0};
-    if (poll(&pfd, 1, 100) > 0 && (pfd.revents & POLLIN)) {
-      char buf[4096];
-      const ssize_t n = read(clock_pipe[0], buf, sizeof buf);
-      if (n > 0) pending.append(buf, static_cast<std::size_t>(n));
-      for (std::size_t nl; (nl = pending.find('\n')) != std::string::npos; pending.erase(0, nl + 1)) {
-        const std::string line = pending.substr(0, nl);
-        clock_log << line << "\n";
-        unsigned long a = 0, b = 0;
-        if (std::sscanf(line.c_str(), "progress %lu/%lu", &a, &b) == 2) {
-          done_ticks = a;
-          total_ticks = b;
-          progress.update(done_ticks, total_ticks, seconds_since(t0));
-        }
-      }
-    }
-    bool all_done = true;
-    for (ChildProcess& c : children) {
-      if (c.pid < 0) {
-        all_done = false;
-        continue;
-      }
-      reap(c, false);
-      all_done &= c.finished;
-      if (c.finished && c.exit_code != 0 && failure.empty())
-        failure = c.name + " (pid " + std::to_string(c.pid) + ") failed: " + describe_status(c.exit_code);
-    }
+    start_due(children, logs, clock.write_end(), seconds_since(t0));
+    clock.read(100, t0);
+    bool all_done = false;
+    failure = check_children(children, all_done);
     if (!failure.empty() || all_done) break;
     if (g_stop_signal) {
       failure = std::string("interrupted by ") + strsignal(g_stop_signal);
       break;
     }
     if (seconds_since(t0) > timeout_s) {
-      failure = "timed out after " + std::to_string(static_cast<int>(timeout_s)) + " s at tick " +
-                std::to_string(done_ticks) + "/" + std::to_string(total_ticks);
+      failure = "timed out after " + std::to_string(static_cast<int>(timeout_s)) + " s at " + clock.ticks_text();
       break;
     }
   }
-  progress.finish();
+  clock.finish();
   stop_all(children, 5.0);
-  close(clock_pipe[0]);
-  close(clock_pipe[1]);
+  return failure;
+}
 
-  if (!failure.empty()) {
-    std::fprintf(stderr, "upwash-launch: %s; stopped the other processes (logs in %s)\n", failure.c_str(),
-                 (o.out_dir / "logs").c_str());
-    return g_stop_signal ? 130 : 1;
-  }
+/// Adds the launch's own facts (vendor, domain, wall time, every process's exit) to the
+/// recorder's summary.json and prints its table; returns the exit code.
+int collect(const std::vector<ChildProcess>& children, const LaunchOptions& o, Clock::time_point t0) {
   const std::filesystem::path summary_path = o.out_dir / "summary.json";
   std::ifstream in(summary_path);
   if (!in) {
@@ -306,6 +316,46 @@ int run_launch(const LaunchOptions& given) {
   std::fprintf(stderr, "[launch] done in %.1f s, every process exited 0\n", seconds_since(t0));
   print_summary_table(summary);
   return 0;
+}
+
+}  // namespace
+
+std::vector<ChildProcess> plan_processes(const config::Scenario& sc, const LaunchOptions& o) {
+  const std::filesystem::path bin = o.bin_dir.empty() ? default_bin_dir() : o.bin_dir;
+  std::vector<ChildProcess> plan;
+  for (service::ProcessSpec& p : service::process_table(sc, o.shards)) {
+    ChildProcess c;
+    c.argv = {(bin / "services" / service::service_folder(p.program) / service::executable_name(p.program)).string(),
+              "--scenario", o.scenario_path, "--domain", std::to_string(o.domain_id)};
+    c.argv.insert(c.argv.end(), p.arguments.begin(), p.arguments.end());
+    if (p.program == service::Program::recorder) c.argv.insert(c.argv.end(), {"--out", o.out_dir.string()});
+    if (auto it = o.faults.find(p.name); it != o.faults.end()) c.argv.insert(c.argv.end(), {"--fault", it->second});
+    if (auto it = o.late_s.find(p.name); it != o.late_s.end()) c.start_delay_s = it->second;
+    c.name = std::move(p.name);
+    c.program = p.program;
+    plan.push_back(std::move(c));
+  }
+  if (o.reverse_order) std::reverse(plan.begin(), plan.end());
+  return plan;
+}
+
+int run_launch(const LaunchOptions& given) {
+  const config::Scenario sc = config::load_scenario(given.scenario_path);  // refuse a bad file before starting anything
+  const LaunchOptions o = resolve_options(given);
+  select_dds_profile(o.profile);
+  std::vector<ChildProcess> children = plan_processes(sc, o);
+  check_plan(children, o);
+  std::fprintf(stderr, "[launch] %s: %zu processes on DDS domain %d (%s), run folder %s\n", sc.name.c_str(),
+               children.size(), o.domain_id, std::string(dds::vendor_name()).c_str(), o.out_dir.c_str());
+
+  const auto t0 = Clock::now();
+  const std::string failure = supervise(children, o.out_dir / "logs", run_timeout_s(sc, o), sc.ticks(), t0);
+  if (!failure.empty()) {
+    std::fprintf(stderr, "upwash-launch: %s; stopped the other processes (logs in %s)\n", failure.c_str(),
+                 (o.out_dir / "logs").c_str());
+    return g_stop_signal ? 130 : 1;
+  }
+  return collect(children, o, t0);
 }
 
 }  // namespace upwash::launch

@@ -3,6 +3,7 @@
 #pragma once
 
 #include "upwash/config/scenario.hpp"
+#include "upwash/service/names.hpp"
 
 #include <filesystem>
 #include <map>
@@ -29,6 +30,7 @@ struct LaunchOptions {
 /// One process of the run.
 struct ChildProcess {
   std::string name;                 ///< e.g. "uav/follower1"
+  service::Program program = service::Program::recorder;
   std::vector<std::string> argv;
   double start_delay_s = 0.0;
   pid_t pid = -1;
@@ -36,7 +38,8 @@ struct ChildProcess {
   bool finished = false;
 };
 
-/// The processes a scenario needs, in start order (recorder, wake shards, ESCs, aircraft, clock).
+/// The processes a scenario needs (service::process_table) with their command lines and start
+/// delays, in start order (reversed by `options.reverse_order`).
 std::vector<ChildProcess> plan_processes(const config::Scenario& scenario, const LaunchOptions& options);
 
 /// Runs the whole thing; returns the launcher's exit code (0: every process exited 0).

@@ -1,5 +1,7 @@
 #include "upwash/service/names.hpp"
 
+#include <utility>
+
 namespace upwash::service {
 
 std::string uav_name(std::string_view aircraft_id) { return std::string("uav/").append(aircraft_id); }
@@ -12,16 +14,48 @@ std::string follower_partition(std::string_view follower_id) {
   return std::string("upwash.follower.").append(follower_id);
 }
 
-std::vector<ExpectedParticipant> expected_participants(const config::Scenario& sc, int shards) {
-  std::vector<ExpectedParticipant> out;
+std::string_view executable_name(Program program) noexcept {
+  switch (program) {
+    case Program::recorder: return "upwash-recorder";
+    case Program::wake: return "upwash-wake";
+    case Program::esc: return "upwash-esc";
+    case Program::uav: return "upwash-uav";
+    case Program::clock: return "upwash-clock";
+  }
+  return {};
+}
+
+std::string_view service_folder(Program program) noexcept {
+  switch (program) {
+    case Program::recorder: return "recorder";
+    case Program::wake: return "wake_field";
+    case Program::esc: return "esc";
+    case Program::uav: return "uav";
+    case Program::clock: return "clock";
+  }
+  return {};
+}
+
+std::vector<ProcessSpec> process_table(const config::Scenario& sc, int shards) {
+  const std::string shard_count = std::to_string(shards);
+  std::vector<ProcessSpec> table;
   // Only the recorder gates the ticks: it counts a tick done once it holds every aircraft's and
   // every follower's samples of it, so its progress bounds everyone's, at one Progress sample
   // per tick instead of one per aircraft too (docs/PROTOCOL.md, step 2).
-  out.push_back({uav_name(sc.leader.id), false});
-  for (const config::FollowerSpec& f : sc.followers) out.push_back({uav_name(f.id), false});
-  for (const config::FollowerSpec& f : sc.followers) out.push_back({esc_name(f.id), false});
-  for (int i = 0; i < shards; ++i) out.push_back({wake_name(i), false});
-  out.push_back({std::string(kRecorderName), true});
+  table.push_back({std::string(kRecorderName), Program::recorder, {}, true});
+  for (int i = 0; i < shards; ++i)
+    table.push_back({wake_name(i), Program::wake, {"--shard", std::to_string(i), "--shards", shard_count}, false});
+  for (const config::FollowerSpec& f : sc.followers) table.push_back({esc_name(f.id), Program::esc, {"--id", f.id}, false});
+  table.push_back({uav_name(sc.leader.id), Program::uav, {"--id", sc.leader.id}, false});
+  for (const config::FollowerSpec& f : sc.followers) table.push_back({uav_name(f.id), Program::uav, {"--id", f.id}, false});
+  table.push_back({std::string(kClockName), Program::clock, {"--shards", shard_count}, false});
+  return table;
+}
+
+std::vector<ExpectedParticipant> expected_participants(const config::Scenario& sc, int shards) {
+  std::vector<ExpectedParticipant> out;
+  for (ProcessSpec& p : process_table(sc, shards))
+    if (p.program != Program::clock) out.push_back({std::move(p.name), p.barrier});
   return out;
 }
 

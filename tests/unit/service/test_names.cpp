@@ -1,4 +1,4 @@
-// Participant names, who the clock waits for, shards, member order, partitions.
+// Participant names, the process table, who the clock waits for, shards, member order, partitions.
 #include <gtest/gtest.h>
 
 #include "upwash/service/names.hpp"
@@ -22,6 +22,37 @@ TEST(Names, ParticipantNamesFollowTheProtocol) {
   EXPECT_EQ(kRecorderName, "recorder");
 }
 
+TEST(Names, TheProcessTableStartsTheRecorderFirstAndTheClockLast) {
+  const config::Scenario sc = three_aircraft();
+  const std::vector<ProcessSpec> table = process_table(sc, 2);
+  std::vector<std::string> names;
+  for (const ProcessSpec& p : table) names.push_back(p.name);
+  const std::string leader = uav_name(sc.leader.id);
+  EXPECT_EQ(names, (std::vector<std::string>{"recorder", "wake/0", "wake/1", "esc/follower1", "esc/follower2", leader,
+                                             "uav/follower1", "uav/follower2", "clock"}));
+  using Args = std::vector<std::string>;
+  ASSERT_EQ(table.size(), 9U);
+  EXPECT_EQ(table[0].program, Program::recorder);
+  EXPECT_EQ(table[0].arguments, Args{});
+  EXPECT_EQ(table[2].program, Program::wake);
+  EXPECT_EQ(table[2].arguments, (Args{"--shard", "1", "--shards", "2"}));
+  EXPECT_EQ(table[4].program, Program::esc);
+  EXPECT_EQ(table[4].arguments, (Args{"--id", "follower2"}));
+  EXPECT_EQ(table[5].program, Program::uav);
+  EXPECT_EQ(table[5].arguments, (Args{"--id", sc.leader.id}));
+  EXPECT_EQ(table[8].program, Program::clock);
+  EXPECT_EQ(table[8].arguments, (Args{"--shards", "2"}));
+}
+
+TEST(Names, EveryProgramHasItsExecutableInItsServiceFolder) {
+  EXPECT_EQ(executable_name(Program::wake), "upwash-wake");
+  EXPECT_EQ(service_folder(Program::wake), "wake_field");
+  for (Program p : {Program::recorder, Program::wake, Program::esc, Program::uav, Program::clock}) {
+    EXPECT_EQ(executable_name(p).rfind("upwash-", 0), 0U);
+    EXPECT_FALSE(service_folder(p).empty());
+  }
+}
+
 TEST(Names, TheClockWaitsForEveryoneAndTheBarrierIsTheRecorder) {
   const config::Scenario sc = three_aircraft();
   const std::vector<ExpectedParticipant> expected = expected_participants(sc, 2);
@@ -31,8 +62,8 @@ TEST(Names, TheClockWaitsForEveryoneAndTheBarrierIsTheRecorder) {
     if (p.barrier) barrier.push_back(p.name);
   }
   const std::string leader = uav_name(sc.leader.id);
-  EXPECT_EQ(names, (std::vector<std::string>{leader, "uav/follower1", "uav/follower2", "esc/follower1",
-                                             "esc/follower2", "wake/0", "wake/1", "recorder"}));
+  EXPECT_EQ(names, (std::vector<std::string>{"recorder", "wake/0", "wake/1", "esc/follower1", "esc/follower2", leader,
+                                             "uav/follower1", "uav/follower2"}));
   EXPECT_EQ(barrier, (std::vector<std::string>{"recorder"}));
 }
 

@@ -1,4 +1,4 @@
-// Who takes part in a run: participant names (docs/PROTOCOL.md, the process table) and the
+// Who takes part in a run: participant names, the process table (docs/PROTOCOL.md) and the
 // aircraft of a scenario in member order.
 #pragma once
 
@@ -34,13 +34,36 @@ inline int shard_of(std::size_t follower_index, int shards) {
   return static_cast<int>(follower_index % static_cast<std::size_t>(shards));
 }
 
+/// The programs a run is made of.
+enum class Program { recorder, wake, esc, uav, clock };
+
+/// The file name of `program`'s executable, e.g. "upwash-wake".
+std::string_view executable_name(Program program) noexcept;
+/// The folder under services/ that builds `program`, e.g. "wake_field".
+std::string_view service_folder(Program program) noexcept;
+
+/// One process of a run.
+struct ProcessSpec {
+  std::string name;  ///< its participant name, e.g. "uav/follower1"
+  Program program = Program::recorder;
+  /// The flags the scenario decides, e.g. {"--id", "follower1"}; every process also takes
+  /// --scenario and --domain, the recorder --out.
+  std::vector<std::string> arguments;
+  bool barrier = false;  ///< gates the clock's ticks (the recorder only)
+};
+
+/// Every process of a run of `scenario` with `shards` wake-field shards, in start order: the
+/// recorder, wake/0 .. wake/shards-1, every esc, every uav (the leader first), the clock, which
+/// starts the run once it has heard from all the others.
+std::vector<ProcessSpec> process_table(const config::Scenario& scenario, int shards);
+
 /// A participant the clock waits for.
 struct ExpectedParticipant {
   std::string name;
   bool barrier = false;  ///< gates the clock's ticks (the recorder only)
 };
 
-/// Everyone but the clock itself: every uav, every esc, wake/0 .. wake/shards-1, the recorder.
+/// Everyone in the process table but the clock itself, in its order.
 std::vector<ExpectedParticipant> expected_participants(const config::Scenario& scenario, int shards);
 
 /// The aircraft of a scenario as formation members: index 0 the leader, then the followers in
