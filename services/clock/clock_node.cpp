@@ -50,7 +50,6 @@ class ClockNode {
         progress_in_(rt_.participant()) {
     for (std::size_t i = 0; i < expected_.size(); ++i) by_name_.emplace(expected_[i].name, i);
     rt_.step_on(progress_in_);
-    progress_samples_.reserve(64);
     tick_.final_tick = ticks_total_ - 1;
   }
 
@@ -111,15 +110,13 @@ class ClockNode {
   }
 
   void take_progress() {
-    progress_samples_.clear();
-    progress_in_.take(progress_samples_);
     const auto now = SteadyClock::now();
-    for (const dds::Progress& p : progress_samples_) {
+    progress_in_.take_each([&](const dds::Progress& p) {
       const auto it = by_name_.find(p.participant);
       const auto detail = [&] { return p.participant + " tick_done " + std::to_string(p.tick_done); };
       if (it == by_name_.end()) {
         if (p.participant != rt_.name()) rt_.invalid().drop(Invalid::unknown_id, dds::Topic::Progress, detail);
-        continue;
+        return;
       }
       const std::size_t i = it->second;
       heard_at_[i] = now;  // its repeats say it is there, whatever the value
@@ -131,7 +128,7 @@ class ClockNode {
         done_[i] = p.tick_done;
         seen_[i] = true;
       }
-    }
+    });
   }
 
   void start(SteadyClock::time_point now) {
@@ -223,7 +220,6 @@ class ClockNode {
   dds::Writer<dds::Tick> tick_writer_;
   dds::Writer<dds::RunControl> control_;
   dds::Reader<dds::Progress> progress_in_;
-  std::vector<dds::Progress> progress_samples_;
   dds::Tick tick_;
   Phase phase_ = Phase::waiting;
   SteadyClock::time_point start_at_{};

@@ -3,12 +3,13 @@
 
 #include <cstdio>
 
+#include "upwash/dds/qos.hpp"
 #include "upwash/service/cli.hpp"
 
 namespace upwash::clock {
 
-/// Largest lockstep window: the Tick topic keeps 8 ticks per reader (common/dds/src/qos.cpp).
-inline constexpr int kMaxWindow = 8;
+/// Largest lockstep window: the ticks the Tick topic keeps per reader.
+inline constexpr int kMaxWindow = dds::kTickHistoryDepth;
 
 /// Runs the clock of a run with `shards` wake-field shards and lockstep window `window` until
 /// the run ends; prints "progress DONE/TICKS" lines (at most every 0.5 s) and "done" to `out`.

@@ -1,12 +1,12 @@
 #include "esc_node.hpp"
 
 #include <memory>
-#include <vector>
 
 #include "upwash/dds/dds.hpp"
 #include "upwash/service/checks.hpp"
 #include "upwash/service/names.hpp"
 #include "upwash/service/runtime.hpp"
+#include "upwash/service/wire_adapter.hpp"
 #include "upwash/sim/factory.hpp"
 
 namespace upwash::esc_service {
@@ -31,16 +31,13 @@ class EscNode {
     rt_.require_matched(states_, 1);    // the recorder
     rt_.step_on(samples_);
     command_.follower_id = state_.follower_id = sc_.followers[follower].id;
-    taken_.reserve(16);
   }
 
   /// Steps the controller for every valid sample of its follower until the run stops.
   int run() {
     if (!rt_.announce_ready()) return rt_.exit_code();
     rt_.run([this] {
-      taken_.clear();
-      samples_.take(taken_);
-      for (const dds::DragSample& s : taken_) on_sample(s);
+      samples_.take_each([this](const dds::DragSample& s) { on_sample(s); });
       return true;
     });
     return rt_.exit_code();
@@ -60,20 +57,13 @@ class EscNode {
     if (s.tick >= sc_.ticks() || (!wall_ && s.tick > next_))
       return invalid.drop(Invalid::future_tick, dds::Topic::DragSample, detail);
 
-    const double t = static_cast<double>(s.tick) * sc_.dt_s;  // as run_scenario computes it
-    const Eigen::Vector2d command = seeker_->step({t, Eigen::Vector2d(s.rel_y_m, s.rel_z_m), s.cost});
-    const esc::Estimate estimate = seeker_->estimate();
+    esc::Sample sample = service::from_message(s);
+    sample.t_s = static_cast<double>(s.tick) * sc_.dt_s;  // as run_scenario computes it
     command_.tick = s.tick + 1;
-    command_.rel_y_m = command.x();
-    command_.rel_z_m = command.y();
+    service::to_message(seeker_->step(sample), command_);
     commands_.write(command_);
     state_.tick = s.tick;
-    state_.centre_y_m = estimate.centre_m.x();
-    state_.centre_z_m = estimate.centre_m.y();
-    for (int i = 0; i < 4; ++i) {
-      state_.state[static_cast<std::size_t>(i)] = estimate.state[i];
-      state_.covariance[static_cast<std::size_t>(i)] = estimate.covariance[i];
-    }
+    service::to_message(seeker_->estimate(), state_);
     states_.write(state_);
     next_ = s.tick + 1;
     rt_.progress().set(next_);  // not in the clock's barrier: carried by the repeats only
@@ -88,7 +78,6 @@ class EscNode {
   dds::Writer<dds::EscCommand> commands_;
   dds::Writer<dds::EscState> states_;
   dds::Reader<dds::DragSample> samples_;
-  std::vector<dds::DragSample> taken_;
   dds::EscCommand command_;
   dds::EscState state_;
   std::uint64_t next_ = 0;

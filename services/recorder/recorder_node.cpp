@@ -21,8 +21,8 @@ using service::Invalid;
 constexpr std::uint64_t kNoTick = std::numeric_limits<std::uint64_t>::max();
 
 /// Ticks held while incomplete in lockstep: the depth of the per-tick topics. The clock's window
-/// (at most 8) keeps every producer within a few ticks of our tick_done, far inside this.
-constexpr std::uint64_t kLockstepRing = 64;
+/// keeps every producer within a few ticks of our tick_done, far inside this.
+constexpr std::uint64_t kLockstepRing = dds::kPerTickHistoryDepth;
 /// Wall clock: nothing waits for us, so we may fall behind while writing; hold a second at 1 kHz.
 constexpr std::uint64_t kWallRing = 1024;
 /// Wall clock: a tick still incomplete when every aircraft has published a Pose this many ticks

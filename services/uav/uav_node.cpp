@@ -1,15 +1,13 @@
 #include "uav_node.hpp"
 
 #include <chrono>
-#include <cstdlib>
-#include <limits>
 #include <memory>
-#include <vector>
 
 #include "upwash/dds/dds.hpp"
 #include "upwash/service/checks.hpp"
 #include "upwash/service/names.hpp"
 #include "upwash/service/runtime.hpp"
+#include "upwash/service/wire_adapter.hpp"
 #include "upwash/sim/factory.hpp"
 
 namespace upwash::uav {
@@ -23,14 +21,16 @@ using service::SteadyClock;
 /// the first request after discovery may be lost ("matched is not ready", DDS-NOTES.md).
 constexpr auto kRequestResend = 200ms;
 
-/// An id that no scenario uses, for the garbage fault's DragRequest.
-constexpr const char* kGarbageId = "garbage-not-in-scenario";
-
 std::string tick_text(std::uint64_t tick) { return "tick " + std::to_string(tick); }
 
 dds::AircraftInfo aircraft_info(const std::string& id, dds::AircraftRole role, const std::string& leader_id,
                                 const aero::AircraftParams& a) {
-  return {id, role, leader_id, a.span_m, a.area_m2, a.speed_mps, a.alpha_rad, a.lift_coefficient, a.oswald};
+  dds::AircraftInfo info;
+  info.id = id;
+  info.role = role;
+  info.leader_id = leader_id;
+  service::to_message(a, info);
+  return info;
 }
 
 /// The leader's velocity at t_s by a one-tick difference of its path (a Pose carries a velocity).
@@ -42,15 +42,12 @@ Eigen::Vector3d path_velocity_mps(const flight::LeaderPath& path, double t_s, do
 class TickIntake {
  public:
   explicit TickIntake(service::ServiceRuntime& rt) : rt_(rt), reader_(rt.participant()), ticks_(rt.scenario().ticks()) {
-    samples_.reserve(16);
     rt.step_on(reader_);
   }
 
   /// Takes what arrived; afterwards ticks 0 .. released() - 1 may be computed.
   void take() {
-    samples_.clear();
-    reader_.take(samples_);
-    for (const dds::Tick& t : samples_) {
+    reader_.take_each([this](const dds::Tick& t) {
       const auto detail = [&] { return tick_text(t.tick); };
       if (!service::finite(t)) {
         rt_.invalid().drop(Invalid::non_finite, dds::Topic::Tick, detail);
@@ -65,7 +62,7 @@ class TickIntake {
       } else {
         released_ = t.tick + 1;
       }
-    }
+    });
   }
   /// Number of ticks released so far.
   [[nodiscard]] std::uint64_t released() const noexcept { return released_; }
@@ -74,56 +71,7 @@ class TickIntake {
   service::ServiceRuntime& rt_;
   dds::Reader<dds::Tick> reader_;
   std::uint64_t ticks_;
-  std::vector<dds::Tick> samples_;
   std::uint64_t released_ = 0;
-};
-
-/// --fault garbage: invalid samples on every topic an aircraft could write, from writers of
-/// their own so the valid streams stay untouched.
-class GarbageFault {
- public:
-  GarbageFault(const dds::Participant& participant, const config::Scenario& sc, const std::string& own_id)
-      : pose_(participant),
-        request_(participant),
-        sample_(participant, dds::EndpointOptions{service::follower_partition(own_id)}),
-        command_(participant, dds::EndpointOptions{service::follower_partition(other_follower(sc, own_id))}) {
-    const double nan = std::numeric_limits<double>::quiet_NaN();
-    bad_pose_.id = own_id;
-    bad_pose_.x_m = nan;
-    bad_request_.follower_id = kGarbageId;
-    bad_sample_.follower_id = own_id;
-    bad_sample_.cost = nan;
-    bad_command_.follower_id = other_follower(sc, own_id);
-    bad_command_.tick = 0;  // never a command's tick: commands start at tick 1
-  }
-
-  /// The first follower that is not `own_id` (the leader's id when there is none).
-  static std::string other_follower(const config::Scenario& sc, const std::string& own_id) {
-    for (const config::FollowerSpec& f : sc.followers)
-      if (f.id != own_id) return f.id;
-    return sc.leader.id;
-  }
-
-  /// Publishes this tick's invalid samples.
-  void emit(std::uint64_t tick, double t_s) {
-    bad_pose_.tick = bad_request_.tick = bad_sample_.tick = tick;
-    bad_pose_.t_s = bad_sample_.t_s = t_s;
-    ++bad_request_.request_id;
-    pose_.write(bad_pose_);
-    request_.write(bad_request_);
-    sample_.write(bad_sample_);
-    command_.write(bad_command_);
-  }
-
- private:
-  dds::Writer<dds::Pose> pose_;
-  dds::Writer<dds::DragRequest> request_;
-  dds::Writer<dds::DragSample> sample_;
-  dds::Writer<dds::EscCommand> command_;
-  dds::Pose bad_pose_;
-  dds::DragRequest bad_request_;
-  dds::DragSample bad_sample_;
-  dds::EscCommand bad_command_;
 };
 
 /// What the leader and a follower share: the participant, AircraftInfo, the Pose stream, the
@@ -132,12 +80,15 @@ class AircraftLink {
  public:
   AircraftLink(const service::ServiceContext& ctx, const std::string& id, const dds::AircraftInfo& info,
                const Fault& fault)
-      : rt_(ctx, service::uav_name(id)), info_(rt_.participant()), poses_(rt_.participant()), ticks_(rt_), fault_(fault) {
+      : rt_(ctx, service::uav_name(id)),
+        info_(rt_.participant()),
+        poses_(rt_.participant()),
+        ticks_(rt_),
+        faults_(rt_.participant(), ctx.scenario, id, fault, rt_.who()) {
     info_.write(info);  // transient-local: late joiners get it too
     pose_.id = id;
     // Who reads our poses: the recorder, and the wake-field service when there is a follower.
     rt_.require_matched(poses_, ctx.scenario.followers.empty() ? 1 : 2);
-    if (fault.garbage) garbage_ = std::make_unique<GarbageFault>(rt_.participant(), ctx.scenario, id);
   }
 
   [[nodiscard]] service::ServiceRuntime& runtime() noexcept { return rt_; }
@@ -146,21 +97,10 @@ class AircraftLink {
 
   /// Injects the faults due at `tick`, then publishes the aircraft's pose at it.
   void publish_pose(std::uint64_t tick, double t_s, const aero::AircraftPose& pose, const Eigen::Vector3d& velocity_mps) {
-    if (fault_.crash_at_tick && *fault_.crash_at_tick == tick) {
-      std::fprintf(stderr, "%s: --fault crash-at=%llu: aborting\n", rt_.who().c_str(),
-                   static_cast<unsigned long long>(tick));
-      std::abort();
-    }
-    if (garbage_) garbage_->emit(tick, t_s);
+    faults_.before_pose(tick, t_s);
     pose_.tick = tick;
     pose_.t_s = t_s;
-    pose_.x_m = pose.position_m.x();
-    pose_.y_m = pose.position_m.y();
-    pose_.z_m = pose.position_m.z();
-    pose_.yaw_rad = pose.yaw_rad;
-    pose_.vx_mps = velocity_mps.x();
-    pose_.vy_mps = velocity_mps.y();
-    pose_.vz_mps = velocity_mps.z();
+    service::to_message(pose, velocity_mps, pose_);
     poses_.write(pose_);
   }
 
@@ -169,8 +109,7 @@ class AircraftLink {
   dds::Writer<dds::AircraftInfo> info_;
   dds::Writer<dds::Pose> poses_;
   TickIntake ticks_;
-  Fault fault_;
-  std::unique_ptr<GarbageFault> garbage_;
+  FaultInjector faults_;
   dds::Pose pose_;
 };
 
@@ -230,8 +169,6 @@ class FollowerNode {
     rt.step_on(replies_);
     request_.follower_id = spec_.id;
     sample_.follower_id = spec_.id;
-    command_samples_.reserve(16);
-    reply_samples_.reserve(16);
   }
 
   /// Computes every released tick as soon as its command is there, until the run stops.
@@ -271,9 +208,7 @@ class FollowerNode {
   }
 
   void take_commands() {
-    command_samples_.clear();
-    commands_.take(command_samples_);
-    for (const dds::EscCommand& c : command_samples_) {
+    commands_.take_each([this](const dds::EscCommand& c) {
       const int f = index_.find_follower(c.follower_id);
       const auto detail = [&] { return c.follower_id + " " + tick_text(c.tick); };
       service::InvalidData& invalid = link_.runtime().invalid();
@@ -288,19 +223,17 @@ class FollowerNode {
       } else if (wall_ ? c.tick <= latest_command_tick_ : (c.tick == 0 || c.tick < next_ || command_for_next_)) {
         invalid.drop(Invalid::past_tick, dds::Topic::EscCommand, detail);
       } else if (wall_) {
-        latest_command_m_ = {c.rel_y_m, c.rel_z_m};  // hold-last: the newest command wins
+        latest_command_m_ = service::from_message(c);  // hold-last: the newest command wins
         latest_command_tick_ = c.tick;
       } else {
         command_for_next_ = true;
-        latest_command_m_ = {c.rel_y_m, c.rel_z_m};
+        latest_command_m_ = service::from_message(c);
       }
-    }
+    });
   }
 
   void take_replies() {
-    reply_samples_.clear();
-    replies_.take(reply_samples_);
-    for (const dds::DragReply& r : reply_samples_) {
+    replies_.take_each([this](const dds::DragReply& r) {
       const auto detail = [&] { return r.follower_id + " request " + std::to_string(r.request_id); };
       service::InvalidData& invalid = link_.runtime().invalid();
       if (r.follower_id != spec_.id) {
@@ -322,7 +255,7 @@ class FollowerNode {
       } else {
         invalid.drop(Invalid::unsolicited, dds::Topic::DragReply, detail);
       }
-    }
+    });
   }
 
   void on_reply_timer(SteadyClock::time_point now) {
@@ -352,10 +285,7 @@ class FollowerNode {
     const aero::AircraftPose pose = fly_to(k);
     request_.tick = k;
     request_.request_id = next_request_id_++;
-    request_.x_m = pose.position_m.x();
-    request_.y_m = pose.position_m.y();
-    request_.z_m = pose.position_m.z();
-    request_.yaw_rad = pose.yaw_rad;
+    service::to_message(pose, request_);
     requests_.write(request_);
     awaiting_reply_ = true;
     current_ = k;
@@ -383,12 +313,9 @@ class FollowerNode {
   void finish_tick(const dds::DragReply& reply) {
     sample_.tick = current_;
     sample_.t_s = static_cast<double>(current_) * sc_.dt_s;
-    sample_.rel_x_m = relative_m_.x();
-    sample_.rel_y_m = relative_m_.y();
-    sample_.rel_z_m = relative_m_.z();
-    sample_.cost = aircraft_->measure(reply.delta_cd);  // this follower's noise stream, tick by tick
-    sample_.delta_cd_true = reply.delta_cd;
-    sample_.delta_cl = reply.delta_cl;
+    const aero::InducedCoefficients truth = service::from_message(reply);
+    const double cost = aircraft_->measure(truth.delta_cd);  // this follower's noise stream, tick by tick
+    service::to_message(relative_m_, cost, truth, sample_);
     samples_.write(sample_);
     awaiting_reply_ = false;
     link_.runtime().progress().set(current_ + 1);
@@ -406,8 +333,6 @@ class FollowerNode {
   dds::Writer<dds::DragSample> samples_;
   dds::Reader<dds::EscCommand> commands_;
   dds::Reader<dds::DragReply> replies_;
-  std::vector<dds::EscCommand> command_samples_;
-  std::vector<dds::DragReply> reply_samples_;
 
   std::uint64_t next_ = 0;     ///< the next tick to begin
   std::uint64_t current_ = 0;  ///< the tick begun last

@@ -12,15 +12,16 @@
 #include "upwash/service/checks.hpp"
 #include "upwash/service/names.hpp"
 #include "upwash/service/runtime.hpp"
+#include "upwash/service/wire_adapter.hpp"
 
 namespace upwash::wake {
 namespace {
 
 using service::Invalid;
 
-/// Ticks of poses held per aircraft: the Pose topic's depth. The clock's window (at most 8) keeps
-/// every aircraft within a few ticks of the slowest follower, far inside this.
-constexpr std::uint64_t kPoseRing = 64;
+/// Ticks of poses held per aircraft: the Pose topic's depth. The clock's window keeps every
+/// aircraft within a few ticks of the slowest follower, far inside this.
+constexpr std::uint64_t kPoseRing = dds::kPerTickHistoryDepth;
 constexpr std::uint64_t kNoTick = std::numeric_limits<std::uint64_t>::max();
 /// Wall clock: an aircraft that is this much short of formation_coefficients' streamwise gap
 /// (kMinStreamwiseGap_m) from being ahead of the asker contributes nothing whatever its exact
@@ -65,8 +66,6 @@ class WakeNode {
     rt_.step_on(*requests_);
     rt_.require_matched(*poses_, static_cast<int>(index_.size()));
     rt_.require_matched(*requests_, static_cast<int>(sc_.followers.size()));
-    pose_samples_.reserve(64);
-    request_samples_.reserve(16);
   }
 
   /// Answers requests until the run stops.
@@ -75,12 +74,8 @@ class WakeNode {
     rt_.run([this] {
       take_infos();
       if (served_.empty()) return true;
-      pose_samples_.clear();
-      poses_->take(pose_samples_);
-      for (const dds::Pose& p : pose_samples_) on_pose(p);
-      request_samples_.clear();
-      requests_->take(request_samples_);
-      for (const dds::DragRequest& r : request_samples_) on_request(r);
+      poses_->take_each([this](const dds::Pose& p) { on_pose(p); });
+      requests_->take_each([this](const dds::DragRequest& r) { on_request(r); });
       for (Served& s : served_)
         if (s.pending) try_answer(s);
       rt_.progress().set(lowest_open_tick());  // not in the clock's barrier: carried by the repeats
@@ -123,23 +118,17 @@ class WakeNode {
   }
 
   void take_infos() {
-    info_samples_.clear();
-    infos_.take(info_samples_);
-    for (const dds::AircraftInfo& a : info_samples_) {
+    infos_.take_each([this](const dds::AircraftInfo& a) {
       const int m = index_.find(a.id);
       const auto detail = [&] { return a.id; };
-      if (m < 0) {
-        rt_.invalid().drop(Invalid::unknown_id, dds::Topic::AircraftInfo, detail);
-        continue;
-      }
-      const aero::AircraftParams& p = members_[static_cast<std::size_t>(m)].params;
-      const bool same = a.span_m == p.span_m && a.area_m2 == p.area_m2 && a.speed_mps == p.speed_mps &&
-                        a.alpha_rad == p.alpha_rad && a.lift_coefficient == p.lift_coefficient && a.oswald == p.oswald &&
-                        (a.role == dds::AircraftRole::leader) == (m == 0);
+      if (m < 0) return rt_.invalid().drop(Invalid::unknown_id, dds::Topic::AircraftInfo, detail);
+      dds::AircraftInfo ours = a;  // what it would say with the scenario's parameters
+      service::to_message(members_[static_cast<std::size_t>(m)].params, ours);
+      const bool same = a == ours && (a.role == dds::AircraftRole::leader) == (m == 0);
       // We compute with the scenario's parameters; an aircraft describing itself otherwise runs
       // another scenario file, which would make the answers wrong for it.
       if (!same) rt_.invalid().drop(Invalid::mismatch, dds::Topic::AircraftInfo, detail);
-    }
+    });
   }
 
   void on_pose(const dds::Pose& p) {
@@ -151,7 +140,7 @@ class WakeNode {
     const std::uint64_t low = lowest_open_tick();
     PoseSlot& s = slot(p.tick, static_cast<std::size_t>(m));
     PoseSlot& newest = newest_[static_cast<std::size_t>(m)];
-    if (newest.tick == kNoTick || p.tick > newest.tick) newest = {p.tick, {Eigen::Vector3d(p.x_m, p.y_m, p.z_m), p.yaw_rad}};
+    if (newest.tick == kNoTick || p.tick > newest.tick) newest = {p.tick, service::from_message(p)};
     if (wall_) {
       // Wall clock: followers skip ticks when behind; a pose of a tick they skipped, or too far
       // ahead of the one they are at, is simply not needed.
@@ -162,7 +151,7 @@ class WakeNode {
       if (s.tick == p.tick) return rt_.invalid().drop(Invalid::past_tick, dds::Topic::Pose, detail);  // a second Pose(k)
     }
     s.tick = p.tick;
-    s.pose = {Eigen::Vector3d(p.x_m, p.y_m, p.z_m), p.yaw_rad};
+    s.pose = service::from_message(p);
   }
 
   void on_request(const dds::DragRequest& r) {
@@ -188,7 +177,7 @@ class WakeNode {
 
   void try_answer(Served& sv) {
     const std::uint64_t k = sv.request.tick;
-    const aero::AircraftPose asker{Eigen::Vector3d(sv.request.x_m, sv.request.y_m, sv.request.z_m), sv.request.yaw_rad};
+    const aero::AircraftPose asker = service::from_message(sv.request);
     for (std::size_t m = 0; m < members_.size(); ++m) {
       if (m == sv.member) continue;  // at the pose it asks about (its Pose(k) says the same)
       // Pose(k) of every aircraft first: an answer from an older pose of an aircraft ahead (the
@@ -207,8 +196,7 @@ class WakeNode {
     const aero::InducedCoefficients c = aero::formation_coefficients(model_, members_, members_[sv.member]);
     sv.reply.tick = k;
     sv.reply.request_id = sv.request.request_id;
-    sv.reply.delta_cl = c.delta_cl;
-    sv.reply.delta_cd = c.delta_cd;
+    service::to_message(c, sv.reply);
     sv.reply.status = dds::drag_status::ok;
     sv.writer.write(sv.reply);
     sv.next_tick = k + 1;
@@ -228,9 +216,6 @@ class WakeNode {
   std::vector<PoseSlot> ring_;           ///< kPoseRing ticks x aircraft
   std::vector<PoseSlot> newest_;         ///< per aircraft, its newest pose (wall clock)
   std::vector<aero::FormationMember> members_;
-  std::vector<dds::Pose> pose_samples_;
-  std::vector<dds::DragRequest> request_samples_;
-  std::vector<dds::AircraftInfo> info_samples_;
 };
 
 }  // namespace

@@ -47,11 +47,11 @@ constexpr std::array<TopicRow, kTopicCount> kTopicTable = {{
     {Topic::AircraftInfo, "upwash/AircraftInfo", "upwash::msg::AircraftInfo", true,
      Reliability::reliable, Durability::transient_local, 1, false},
     // Every aircraft's pose every tick. VOLATILE: a late joiner needs current
-    // poses, not history. Depth 64 per aircraft: a reader may fall 64 ticks
-    // (64 ms at 1 kHz) behind one aircraft before a sample is overwritten,
+    // poses, not history. Depth kPerTickHistoryDepth per aircraft (64 ms at
+    // 1 kHz): a reader that falls further behind one aircraft loses a sample,
     // which then shows in sample_lost_count.
     {Topic::Pose, "upwash/Pose", "upwash::msg::Pose", true,
-     Reliability::reliable, Durability::volatile_, 64, true},
+     Reliability::reliable, Durability::volatile_, kPerTickHistoryDepth, true},
     // A follower's drag request. Keyed by follower so that one follower's
     // requests can never displace another's (KEEP_LAST depth counts per
     // instance). Depth 16: a follower has one request per tick outstanding,
@@ -65,7 +65,7 @@ constexpr std::array<TopicRow, kTopicCount> kTopicTable = {{
      Reliability::reliable, Durability::volatile_, 16, true},
     // A follower's drag measurement, the ESC's input, every tick. Depth as Pose.
     {Topic::DragSample, "upwash/DragSample", "upwash::msg::DragSample", true,
-     Reliability::reliable, Durability::volatile_, 64, true},
+     Reliability::reliable, Durability::volatile_, kPerTickHistoryDepth, true},
     // The ESC's command for one tick; a lost command stalls its follower.
     // Depth 16: the ESC is at most a tick or two ahead of its aircraft.
     {Topic::EscCommand, "upwash/EscCommand", "upwash::msg::EscCommand", true,
@@ -74,13 +74,14 @@ constexpr std::array<TopicRow, kTopicCount> kTopicTable = {{
     // recorder's table is complete and comparable with the in-process run.
     // Depth as Pose, for a recorder that falls behind while writing files.
     {Topic::EscState, "upwash/EscState", "upwash::msg::EscState", true,
-     Reliability::reliable, Durability::volatile_, 64, true},
+     Reliability::reliable, Durability::volatile_, kPerTickHistoryDepth, true},
     // The lockstep clock (one writer, no key). TRANSIENT_LOCAL so a process
     // that joins late gets the current tick at once instead of waiting for the
-    // next one (it drops the older ones as ticks from the past). Depth 8: the
-    // clock never runs more than one tick ahead of the slowest participant.
+    // next one (it drops the older ones as ticks from the past). Depth
+    // kTickHistoryDepth: the clock never runs more than its window (at most
+    // this depth) ahead of the slowest participant.
     {Topic::Tick, "upwash/Tick", "upwash::msg::ClockTick", false,
-     Reliability::reliable, Durability::transient_local, 8, true},
+     Reliability::reliable, Durability::transient_local, kTickHistoryDepth, true},
     // "I finished tick k", one instance per participant. The clock advances
     // only when every participant has reported, so a lost report stalls the
     // run. Depth 16 per participant.

@@ -45,6 +45,16 @@ struct TopicQos {
   [[nodiscard]] std::int32_t max_samples() const noexcept { return max_instances * history_depth; }
 };
 
+/// KEEP_LAST depth (per instance) of the per-tick data topics Pose, DragSample and EscState: a
+/// reader may fall this many ticks behind one aircraft before a sample is overwritten. Code that
+/// holds ticks in a ring sized by it (the wake field's poses, the recorder's ticks) uses this.
+inline constexpr std::int32_t kPerTickHistoryDepth = 64;
+/// KEEP_LAST depth of the Tick topic: ticks the clock may have out beyond the slowest reader's
+/// take, so the largest lockstep window.
+inline constexpr std::int32_t kTickHistoryDepth = 8;
+static_assert(kTickHistoryDepth <= kPerTickHistoryDepth,
+              "the lockstep window keeps every producer within kTickHistoryDepth ticks: inside the data topics' depth");
+
 /// Most aircraft (or participants) one keyed writer or reader can hold. Fast
 /// DDS allows only 10 instances by default, after which write() fails.
 inline constexpr std::int32_t kMaxInstancesPerTopic = 128;

@@ -9,6 +9,7 @@
 #include <memory>
 #include <optional>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "upwash/dds/participant.hpp"
@@ -76,6 +77,19 @@ class Reader : public ReaderBase {
   std::vector<Msg> take(std::size_t max_samples = kTakeAll);
   /// Removes and returns the oldest sample, if any. Never blocks.
   std::optional<Msg> take_one();
+  /// Removes every available sample and calls `fn(const Msg&)` on each, oldest first per
+  /// instance; returns how many. Never blocks. The samples pass through a buffer kept per thread
+  /// and message type, so that a warm reader allocates nothing; `fn` may call take_each itself.
+  template <class Fn>
+  std::size_t take_each(Fn&& fn) {
+    thread_local std::vector<Msg> spare;
+    std::vector<Msg> batch = std::move(spare);  // a nested take_each finds `spare` empty
+    batch.clear();
+    const std::size_t n = take(batch);
+    for (const Msg& sample : batch) fn(sample);
+    spare = std::move(batch);
+    return n;
+  }
 };
 
 }  // namespace upwash::dds
