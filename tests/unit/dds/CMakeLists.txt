@@ -30,6 +30,7 @@ add_executable(upwash_dds_tests
   test_partition.cpp
   test_profile.cpp
   test_qos.cpp
+  test_reader.cpp
   test_roundtrip.cpp
   test_status.cpp
   test_waitset.cpp)
@@ -69,6 +70,7 @@ upwash_add_dds_test(dds.instances  "Instances.*")
 upwash_add_dds_test(dds.durability "Durability.*")
 upwash_add_dds_test(dds.status     "Status.*")
 upwash_add_dds_test(dds.partition  "Partition.*")
+upwash_add_dds_test(dds.reader     "Reader.*")
 upwash_add_dds_test(dds.waitset    "WaitSet.*:DataCallback.*")
 upwash_add_dds_test(dds.formation  "Formation.*")
 upwash_add_dds_test(dds.profile    "Profile.*")

@@ -79,7 +79,7 @@ class Reader : public ReaderBase {
   std::optional<Msg> take_one();
   /// Removes every available sample and calls `fn(const Msg&)` on each, oldest first per
   /// instance; returns how many. Never blocks. The samples pass through a buffer kept per thread
-  /// and message type, so that a warm reader allocates nothing; `fn` may call take_each itself.
+  /// and type of `fn`, so that a warm reader allocates nothing; `fn` may call take_each itself.
   template <class Fn>
   std::size_t take_each(Fn&& fn) {
     thread_local std::vector<Msg> spare;
