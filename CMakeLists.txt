@@ -18,6 +18,7 @@ option(UPWASH_BUILD_DDS "Build the DDS layer and services" ON)
 set(UPWASH_DDS_VENDOR "fastdds" CACHE STRING "DDS vendor: fastdds or cyclonedds")
 
 include(cmake/UpwashWarnings.cmake)
+include(cmake/UpwashInstall.cmake)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
@@ -27,6 +28,10 @@ find_package(Threads REQUIRED)
 
 add_subdirectory(common)
 add_subdirectory(services)
+if(TARGET upwash-launch)
+  upwash_link_siblings(upwash-launch)  # the build tree's upwash-launch finds them as PREFIX/bin's does
+endif()
+include(cmake/UpwashPackage.cmake)
 
 if(UPWASH_BUILD_TESTS)
   enable_testing()

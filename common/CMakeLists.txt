@@ -9,3 +9,4 @@ if(UPWASH_BUILD_DDS)
   add_subdirectory(dds)
   add_subdirectory(service)
 endif()
+add_subdirectory(program)  # last: its --version records the DDS vendor's version found above

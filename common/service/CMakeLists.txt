@@ -12,3 +12,4 @@ add_library(upwash::service ALIAS upwash_service)
 target_include_directories(upwash_service PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(upwash_service PUBLIC upwash::dds upwash::config upwash::sim CLI11::CLI11 Threads::Threads)
 upwash_target_defaults(upwash_service)
+target_link_libraries(upwash_service PRIVATE upwash::program)  # --version

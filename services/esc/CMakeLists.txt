@@ -2,3 +2,4 @@
 add_executable(upwash-esc main.cpp esc_node.cpp)
 target_link_libraries(upwash-esc PRIVATE upwash::service upwash::sim)
 upwash_target_defaults(upwash-esc)
+upwash_install_program(upwash-esc)

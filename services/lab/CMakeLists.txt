@@ -3,6 +3,6 @@ add_executable(upwash-lab main.cpp support.cpp model_options.cpp wake_cmd.cpp ma
                           tuned_option.cpp tune_cmd.cpp montecarlo_cmd.cpp figures_cmd.cpp)
 target_link_libraries(upwash-lab PRIVATE upwash::sim upwash::config upwash::aero CLI11::CLI11 nlohmann_json::nlohmann_json
                                          Threads::Threads)
-target_compile_definitions(upwash-lab PRIVATE UPWASH_PLOT_DIR="${CMAKE_CURRENT_SOURCE_DIR}/plots"
-                                             UPWASH_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/deploy/scenarios")
 upwash_target_defaults(upwash-lab)
+target_link_libraries(upwash-lab PRIVATE upwash::program)  # --version; plots/ and scenarios from the install
+upwash_install_program(upwash-lab)

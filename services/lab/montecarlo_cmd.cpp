@@ -4,6 +4,7 @@
 #include "tuned_option.hpp"
 
 #include "upwash/config/scenario.hpp"
+#include "upwash/program/paths.hpp"
 #include "upwash/sim/montecarlo.hpp"
 
 #include <nlohmann/json.hpp>
@@ -16,7 +17,7 @@ namespace upwash::lab {
 namespace {
 
 struct Options {
-  std::string scenario_path = std::string(UPWASH_SCENARIO_DIR) + "/paper-3uav.yaml";
+  std::string scenario_path = (program::data_dir() / "scenarios" / "paper-3uav.yaml").string();
   int runs = 100;
   std::uint64_t seed = 1;
   int threads = 0;

@@ -1,5 +1,7 @@
 #include "lab.hpp"
 
+#include "upwash/program/paths.hpp"
+
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
@@ -10,7 +12,7 @@ namespace upwash::lab {
 
 bool run_plot(const std::string& script, const std::vector<std::string>& args) {
   const char* dir_env = std::getenv("UPWASH_PLOT_DIR");
-  const std::filesystem::path dir = dir_env ? dir_env : UPWASH_PLOT_DIR;
+  const std::filesystem::path dir = dir_env ? dir_env : program::data_dir() / "plots";
   // Debian's python3-matplotlib lives under /usr/bin/python3; a pyenv python3 first on PATH lacks it.
   const char* py_env = std::getenv("UPWASH_PYTHON");
   const std::string python = py_env ? py_env : "/usr/bin/python3";

@@ -1,6 +1,7 @@
 #include "launcher.hpp"
 
 #include "upwash/dds/participant.hpp"
+#include "upwash/program/paths.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -25,13 +26,6 @@ volatile std::sig_atomic_t g_stop_signal = 0;
 void on_signal(int sig) { g_stop_signal = sig; }
 
 double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
-
-std::filesystem::path default_bin_dir() {
-  // build/services/launch/upwash-launch -> build
-  std::error_code ec;
-  const std::filesystem::path self = std::filesystem::read_symlink("/proc/self/exe", ec);
-  return ec ? std::filesystem::current_path() : self.parent_path().parent_path().parent_path();
-}
 
 std::string log_name(const std::string& process) {
   std::string s = process;
@@ -139,11 +133,10 @@ void print_summary_table(const nlohmann::json& summary) {
 }  // namespace
 
 std::vector<ChildProcess> plan_processes(const config::Scenario& sc, const LaunchOptions& o) {
-  const std::filesystem::path bin = o.bin_dir.empty() ? default_bin_dir() : o.bin_dir;
+  const std::filesystem::path bin = o.bin_dir.empty() ? program::program_dir() : o.bin_dir;
   const std::string domain = std::to_string(o.domain_id), shards = std::to_string(o.shards);
-  auto exe = [&](const char* folder, const char* name) { return (bin / "services" / folder / name).string(); };
-  auto base = [&](const char* folder, const char* name) {
-    return std::vector<std::string>{exe(folder, name), "--scenario", o.scenario_path, "--domain", domain};
+  auto base = [&](const char* name) {
+    return std::vector<std::string>{(bin / name).string(), "--scenario", o.scenario_path, "--domain", domain};
   };
   std::vector<ChildProcess> plan;
   auto add = [&](std::string name, std::vector<std::string> argv) {
@@ -152,28 +145,28 @@ std::vector<ChildProcess> plan_processes(const config::Scenario& sc, const Launc
     c.argv = std::move(argv);
     plan.push_back(std::move(c));
   };
-  std::vector<std::string> recorder = base("recorder", "upwash-recorder");
+  std::vector<std::string> recorder = base("upwash-recorder");
   recorder.insert(recorder.end(), {"--out", o.out_dir.string()});
   add("recorder", recorder);
   for (int i = 0; i < o.shards; ++i) {
-    std::vector<std::string> wake = base("wake_field", "upwash-wake");
+    std::vector<std::string> wake = base("upwash-wake");
     wake.insert(wake.end(), {"--shard", std::to_string(i), "--shards", shards});
     add("wake/" + std::to_string(i), wake);
   }
   for (const config::FollowerSpec& f : sc.followers) {
-    std::vector<std::string> esc = base("esc", "upwash-esc");
+    std::vector<std::string> esc = base("upwash-esc");
     esc.insert(esc.end(), {"--id", f.id});
     add("esc/" + f.id, esc);
   }
   std::vector<std::string> ids{sc.leader.id};
   for (const config::FollowerSpec& f : sc.followers) ids.push_back(f.id);
   for (const std::string& id : ids) {
-    std::vector<std::string> uav = base("uav", "upwash-uav");
+    std::vector<std::string> uav = base("upwash-uav");
     uav.insert(uav.end(), {"--id", id});
     if (auto it = o.faults.find("uav/" + id); it != o.faults.end()) uav.insert(uav.end(), {"--fault", it->second});
     add("uav/" + id, uav);
   }
-  std::vector<std::string> clock = base("clock", "upwash-clock");
+  std::vector<std::string> clock = base("upwash-clock");
   clock.insert(clock.end(), {"--shards", shards});
   add("clock", clock);
   if (o.reverse_order) std::reverse(plan.begin(), plan.end());
@@ -199,8 +192,7 @@ int run_launch(const LaunchOptions& given) {
   } else if (!o.profile.empty()) {
     setenv(variable.c_str(), dds::vendor_profile_value(std::filesystem::absolute(o.profile).string()).c_str(), 1);
   } else if (std::getenv(variable.c_str()) == nullptr) {
-    const std::filesystem::path shipped =
-        std::filesystem::path(UPWASH_DDS_PROFILE_DIR) / (std::string(dds::vendor_name()) + "-loopback.xml");
+    const std::filesystem::path shipped = program::data_path("dds/" + std::string(dds::vendor_name()) + "-loopback.xml");
     setenv(variable.c_str(), dds::vendor_profile_value(shipped.string()).c_str(), 1);
   }
 
@@ -213,7 +205,8 @@ int run_launch(const LaunchOptions& given) {
   for (const auto& [name, unused] : o.faults)
     if (name.rfind("uav/", 0) != 0) throw std::invalid_argument("--fault " + name + ": faults are for uav/ID only");
   for (const ChildProcess& c : children)
-    if (access(c.argv[0].c_str(), X_OK) != 0) throw std::runtime_error(c.argv[0] + ": not built (is UPWASH_BUILD_DDS on?)");
+    if (access(c.argv[0].c_str(), X_OK) != 0)
+      throw std::runtime_error(c.argv[0] + ": not found (not built with UPWASH_BUILD_DDS, or an incomplete installation?)");
 
   const double timeout_s = o.timeout_s > 0 ? o.timeout_s
                            : sc.clock == config::ClockMode::Wall ? sc.duration_s + 60.0

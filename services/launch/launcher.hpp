@@ -18,7 +18,7 @@ struct LaunchOptions {
   std::filesystem::path out_dir;
   int domain_id = -1;                 ///< -1: derived from the launcher's pid (a domain of its own)
   int shards = 1;                     ///< wake-field service instances
-  std::filesystem::path bin_dir;      ///< folder holding services/<name>/upwash-<name>
+  std::filesystem::path bin_dir;      ///< folder holding the upwash-* programs; "": this program's
   std::string profile;                ///< vendor XML profile; "" = the shipped loopback one; "none" = vendor defaults
   double timeout_s = 0.0;             ///< 0: derived from the scenario
   bool reverse_order = false;         ///< start the clock first and the recorder last (tests)

@@ -1,6 +1,8 @@
 // upwash-launch: run a scenario as separate DDS processes on a domain of its own.
 #include "launcher.hpp"
 
+#include "upwash/program/version.hpp"
+
 #include <CLI/CLI.hpp>
 
 #include <iostream>
@@ -11,14 +13,15 @@ int main(int argc, char** argv) {
   std::vector<std::string> late, faults;
   CLI::App app{"upwash-launch: start one process per UAV, per ESC, the wake-field service, the clock and the "
                "recorder for a scenario; wait for the run; stop them; write the run folder"};
+  app.set_version_flag("--version", upwash::program::version_text("upwash-launch"), "print the version, DDS vendor and git revision");
   app.add_option("--scenario", o.scenario_path, "scenario YAML (deploy/scenarios/*.yaml)")->required();
   app.add_option("--out", out, "run folder to write")->required();
   app.add_option("--domain", o.domain_id, "DDS domain id 0..232 (default: derived from the launcher's pid)");
   app.add_option("--shards", o.shards, "number of wake-field service instances")->capture_default_str();
-  app.add_option("--bin-dir", o.bin_dir, "build folder holding services/*/upwash-* (default: beside this program)");
+  app.add_option("--bin-dir", o.bin_dir, "folder holding the upwash-* programs to start (default: this program's)");
   app.add_option("--profile", o.profile,
                  "vendor XML profile for every process (default: the vendor's variable if set, else "
-                 "deploy/dds/<vendor>-loopback.xml; 'none': vendor defaults)");
+                 "PREFIX/share/upwash/dds/<vendor>-loopback.xml; 'none': vendor defaults)");
   app.add_option("--timeout", o.timeout_s, "give up after this many seconds (default: from the scenario)");
   app.add_flag("--reverse-order", o.reverse_order, "start the processes in reverse order (tests)");
   app.add_option("--late", late, "NAME=SECONDS: start that process late, e.g. uav/follower1=1.5 (tests)");

@@ -2,3 +2,4 @@
 add_executable(upwash-recorder main.cpp recorder_node.cpp)
 target_link_libraries(upwash-recorder PRIVATE upwash::service upwash::sim)
 upwash_target_defaults(upwash-recorder)
+upwash_install_program(upwash-recorder)

@@ -2,3 +2,4 @@
 add_executable(upwash-uav main.cpp uav_node.cpp)
 target_link_libraries(upwash-uav PRIVATE upwash::service upwash::sim)
 upwash_target_defaults(upwash-uav)
+upwash_install_program(upwash-uav)

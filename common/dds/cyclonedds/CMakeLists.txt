@@ -1,5 +1,6 @@
 # Cyclone DDS 0.10 backend (C API). idlc generates the C types at build time.
 find_package(CycloneDDS REQUIRED)
+set_property(GLOBAL PROPERTY UPWASH_DDS_VENDOR_VERSION ${CycloneDDS_VERSION})  # for --version
 
 # idlc_generate makes an INTERFACE target whose sources would be compiled into
 # every target linking it (with our warning flags); compile them once here,

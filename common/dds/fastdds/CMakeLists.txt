@@ -1,6 +1,7 @@
 # Fast DDS 2.9 backend. fastddsgen (Java) generates the C++ types at build time.
 find_package(fastcdr REQUIRED)
 find_package(fastrtps REQUIRED)
+set_property(GLOBAL PROPERTY UPWASH_DDS_VENDOR_VERSION ${fastrtps_VERSION})  # for --version
 find_program(UPWASH_FASTDDSGEN fastddsgen REQUIRED)
 
 set(_gen_dir ${CMAKE_CURRENT_BINARY_DIR}/generated)

@@ -5,12 +5,14 @@
 
 #include "upwash/dds/error.hpp"
 #include "upwash/dds/participant.hpp"
+#include "upwash/program/version.hpp"
 #include "upwash/service/shutdown.hpp"
 
 namespace upwash::service {
 
 ServiceCli::ServiceCli(std::string program, const std::string& description)
     : program_(std::move(program)), app_(program_ + ": " + description, program_) {
+  app_.set_version_flag("--version", program::version_text(program_), "print the version, DDS vendor and git revision");
   app_.add_option("--scenario", scenario_path_, "scenario YAML (deploy/scenarios/*.yaml), the same for every process of the run")
       ->required();
   app_.add_option("--domain", domain_, "DDS domain id 0.." + std::to_string(dds::kMaxDomainId) + ", one per run")
@@ -30,6 +32,9 @@ int ServiceCli::run(int argc, char** argv, const std::function<int(const Service
     return kExitOk;
   } catch (const CLI::CallForAllHelp&) {
     std::cout << app_.help("", CLI::AppFormatMode::All);
+    return kExitOk;
+  } catch (const CLI::CallForVersion& e) {
+    std::cout << e.what() << "\n";
     return kExitOk;
   } catch (const CLI::ParseError& e) {
     std::cerr << program_ << ": " << e.what() << " (see --help)\n";

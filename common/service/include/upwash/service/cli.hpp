@@ -45,7 +45,7 @@ class ServiceCli {
   CLI::App& app() { return app_; }
 
   /// Installs the SIGINT/SIGTERM handling (first, before any DDS thread exists), parses `argv`,
-  /// loads the scenario and runs `body`. Returns the process exit code: --help 0; a bad flag, a bad
+  /// loads the scenario and runs `body`. Returns the process exit code: --help, --version 0; a bad flag, a bad
   /// scenario or a UsageError 2 with one line on stderr; a DDS or other runtime error 1 with one
   /// line; otherwise what `body` returns.
   int run(int argc, char** argv, const std::function<int(const ServiceContext&)>& body);
