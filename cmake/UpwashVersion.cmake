@@ -44,6 +44,6 @@ function(upwash_write_build_info output)
     endif()
   endif()
   configure_file(${PROJECT_SOURCE_DIR}/cmake/upwash_build_info.hpp.in ${output} @ONLY)
-  message(STATUS "upwash: version ${PROJECT_VERSION}, DDS ${UPWASH_BUILD_DDS_VENDOR} ${UPWASH_BUILD_DDS_VERSION}, "
-                 "git ${UPWASH_GIT_REVISION}")
+  string(STRIP "${UPWASH_BUILD_DDS_VENDOR} ${UPWASH_BUILD_DDS_VERSION}" _dds)
+  message(STATUS "upwash: version ${PROJECT_VERSION}, DDS ${_dds}, git ${UPWASH_GIT_REVISION}")
 endfunction()
