@@ -3,8 +3,8 @@
 # version_test: --version of every program of the build tree.
 # install_test: `cmake --install` into a scratch prefix, then the paper scenario run from there
 #   (upwash-lab sim, upwash-launch) with the source and build trees hidden.
-# package_test: `cpack -G DEB`, its name, Depends and file list, unpacked into a scratch root,
-#   upwash-launch run from there with the source and build trees hidden.
+# package_test: `cpack -G DEB`, its name, Depends and file list, installed by dpkg into a scratch
+#   root, the paper scenario run from there (upwash-lab, upwash-launch) with the trees hidden.
 # The last two run inside tests/netns-run (a private mount and network namespace: the trees are
 # hidden by mounts only it sees; no DDS packet leaves the machine), each on its own DDS domain.
 get_property(_programs GLOBAL PROPERTY UPWASH_PROGRAMS)

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # `cpack -G DEB`: one package named for the vendor, its Depends, its file list (all under
-# /opt/upwash-VENDOR/, so the other vendor's package can be installed beside it); unpacked into a
-# scratch root, its programs run the paper scenario with the source and build trees hidden
+# /opt/upwash-VENDOR/, so the other vendor's package can be installed beside it); installed by
+# dpkg into a scratch root, its programs run the paper scenario with the source and build trees hidden
 # (lib.sh, run_installed). Runs inside tests/netns-run.
 # usage: package_test.sh BUILD_DIR SOURCE_DIR VENDOR DOMAIN PROGRAM...
 set -uo pipefail
@@ -40,9 +40,13 @@ main() {
   mapfile -t expected < <(installed_files "$@" | tr ' ' '\n' | sed "s|^|$prefix/|")
   check "package holds programs, scenarios, DDS profiles, plot scripts" bash -c "
     for f in ${expected[*]}; do grep -qx \"\$f\" '$tmp/files' || { echo \"missing \$f\"; exit 1; }; done"
+  # Installed by dpkg into a scratch root with a database of its own; the runtime libraries it
+  # depends on are the host's (checked above to be Debian packages), hence --force-depends.
   local root="$tmp/root"
-  dpkg-deb -x "$deb" "$root"
-  check "dpkg-deb -x exits 0" test $? -eq 0
+  mkdir -p "$root/var/lib/dpkg/info" "$root/var/lib/dpkg/updates" && touch "$root/var/lib/dpkg/status"
+  dpkg --root="$root" --force-depends -i "$deb" > "$tmp/dpkg.log" 2>&1
+  check "dpkg --root -i exits 0" test $? -eq 0
+  check "dpkg lists it installed" bash -c "dpkg --root='$root' -l '$name' | grep -q '^ii  $name '"
   check "no packaged file names the source or build tree" no_tree_paths "$root" "$src" "$build"
   cp "$src/tests/integration/compare_runs.py" "$tmp/"
   hide_trees "$build" "$src"
