@@ -24,11 +24,15 @@ hide_trees() {
 }
 
 # no_tree_paths ROOT TREE...: no file under ROOT names any TREE (no path baked in at build time).
+# Of a program, only its constants (.rodata) count: debug information names the sources anyway.
 no_tree_paths() {
-  local root="$1" tree; shift
-  for tree in "$@"; do
-    if grep -rlF "$tree/" "$root"; then return 1; fi
-  done
+  local root="$1" f tree patterns=(); shift
+  for tree in "$@"; do patterns+=(-e "$tree/"); done
+  while IFS= read -r -d '' f; do
+    if [ "$(head -c 4 "$f" | tail -c 3)" = ELF ]; then readelf -p .rodata "$f" 2> /dev/null; else cat "$f"; fi |
+      grep -F "${patterns[@]}" > /dev/null && { echo "names the source or build tree: $f"; return 1; }
+  done < <(find "$root" -type f -print0)
+  return 0
 }
 
 # has_files ROOT PATH...: every PATH exists under ROOT.
