@@ -1,11 +1,7 @@
-# The install layout (docs/DESIGN.md section 10), and the build tree's mirror of it, so that a
-# program finds its data the same way in both: `../share/upwash` from its own folder
-# (common/program, paths.hpp). Nothing installed holds a path of the source or build tree.
-#
-#   PREFIX/bin/upwash-*              every program
-#   PREFIX/share/upwash/scenarios/   deploy/scenarios
-#   PREFIX/share/upwash/dds/         deploy/dds (the vendors' loopback profiles)
-#   PREFIX/share/upwash/plots/       services/lab/plots (upwash-lab's matplotlib scripts)
+# The install layout (docs/DESIGN.md section 10: PREFIX/bin, PREFIX/share/upwash), and the build
+# tree's mirror of it, so that a program finds its data the same way in both: `../share/upwash`
+# from its own folder (common/program, paths.hpp). Nothing installed holds a path of the source or
+# build tree.
 set(UPWASH_INSTALL_BINDIR bin)
 set(UPWASH_INSTALL_DATADIR share/upwash)
 set(UPWASH_DATA_FROM_PROGRAM_DIR ../share/upwash)  # UPWASH_INSTALL_DATADIR seen from UPWASH_INSTALL_BINDIR

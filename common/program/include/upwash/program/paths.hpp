@@ -1,15 +1,10 @@
 // Where a program finds what its installation ships, relative to the program itself (never a
 // path baked in at build time), so an installed tree works wherever its prefix is.
 //
-// The install layout (docs/DESIGN.md section 10), and the build tree, which mirrors it:
-//
-//     PREFIX/bin/upwash-*                      build/services/<folder>/upwash-*
-//     PREFIX/share/upwash/scenarios/*.yaml     build/services/share/upwash/scenarios -> deploy/scenarios
-//     PREFIX/share/upwash/dds/*.xml            build/services/share/upwash/dds -> deploy/dds
-//     PREFIX/share/upwash/plots/*.py           build/services/share/upwash/plots -> services/lab/plots
-//
-// In both, the data folder is `../share/upwash` from the program's folder. The launcher's
-// sibling programs are beside it, in program_dir() (the build tree links them into services/launch/).
+// The layout is docs/DESIGN.md section 10, made by cmake/UpwashInstall.cmake: in an installed
+// tree (PREFIX/bin/upwash-*) and in the build tree that mirrors it (build/services/<folder>/upwash-*)
+// the data folder is `../share/upwash` from the program's folder, and the programs the launcher
+// starts are beside it, in program_dir().
 #pragma once
 
 #include <filesystem>
