@@ -2,6 +2,7 @@
 
 #include "upwash/dds/participant.hpp"
 #include "upwash/service/names.hpp"
+#include "upwash/program/paths.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -27,13 +28,6 @@ volatile std::sig_atomic_t g_stop_signal = 0;
 void on_signal(int sig) { g_stop_signal = sig; }
 
 double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
-
-std::filesystem::path default_bin_dir() {
-  // build/services/launch/upwash-launch -> build
-  std::error_code ec;
-  const std::filesystem::path self = std::filesystem::read_symlink("/proc/self/exe", ec);
-  return ec ? std::filesystem::current_path() : self.parent_path().parent_path().parent_path();
-}
 
 std::string log_name(const std::string& process) {
   std::string s = process;
@@ -212,8 +206,7 @@ void select_dds_profile(const std::string& profile) {
   } else if (!profile.empty()) {
     setenv(variable.c_str(), dds::vendor_profile_value(std::filesystem::absolute(profile).string()).c_str(), 1);
   } else if (std::getenv(variable.c_str()) == nullptr) {
-    const std::filesystem::path shipped =
-        std::filesystem::path(UPWASH_DDS_PROFILE_DIR) / (std::string(dds::vendor_name()) + "-loopback.xml");
+    const std::filesystem::path shipped = program::data_path("dds/" + std::string(dds::vendor_name()) + "-loopback.xml");
     setenv(variable.c_str(), dds::vendor_profile_value(shipped.string()).c_str(), 1);
   }
 }
@@ -231,7 +224,8 @@ void check_plan(const std::vector<ChildProcess>& children, const LaunchOptions& 
       throw std::invalid_argument("--fault " + name + ": faults are for uav/ID only, ID an aircraft of this run");
   }
   for (const ChildProcess& c : children)
-    if (access(c.argv[0].c_str(), X_OK) != 0) throw std::runtime_error(c.argv[0] + ": not built (is UPWASH_BUILD_DDS on?)");
+    if (access(c.argv[0].c_str(), X_OK) != 0)
+      throw std::runtime_error(c.argv[0] + ": not found (not built with UPWASH_BUILD_DDS, or an incomplete installation?)");
 }
 
 /// How long the run may take: the user's --timeout, else from the scenario's length.
@@ -321,11 +315,11 @@ int collect(const std::vector<ChildProcess>& children, const LaunchOptions& o, C
 }  // namespace
 
 std::vector<ChildProcess> plan_processes(const config::Scenario& sc, const LaunchOptions& o) {
-  const std::filesystem::path bin = o.bin_dir.empty() ? default_bin_dir() : o.bin_dir;
+  const std::filesystem::path bin = o.bin_dir.empty() ? program::program_dir() : o.bin_dir;
   std::vector<ChildProcess> plan;
   for (service::ProcessSpec& p : service::process_table(sc, o.shards)) {
     ChildProcess c;
-    c.argv = {(bin / "services" / service::service_folder(p.program) / service::executable_name(p.program)).string(),
+    c.argv = {(bin / service::executable_name(p.program)).string(),
               "--scenario", o.scenario_path, "--domain", std::to_string(o.domain_id)};
     c.argv.insert(c.argv.end(), p.arguments.begin(), p.arguments.end());
     if (p.program == service::Program::recorder) c.argv.insert(c.argv.end(), {"--out", o.out_dir.string()});

@@ -25,17 +25,6 @@ std::string_view executable_name(Program program) noexcept {
   return {};
 }
 
-std::string_view service_folder(Program program) noexcept {
-  switch (program) {
-    case Program::recorder: return "recorder";
-    case Program::wake: return "wake_field";
-    case Program::esc: return "esc";
-    case Program::uav: return "uav";
-    case Program::clock: return "clock";
-  }
-  return {};
-}
-
 std::vector<ProcessSpec> process_table(const config::Scenario& sc, int shards) {
   const std::string shard_count = std::to_string(shards);
   std::vector<ProcessSpec> table;

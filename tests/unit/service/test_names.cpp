@@ -44,12 +44,10 @@ TEST(Names, TheProcessTableStartsTheRecorderFirstAndTheClockLast) {
   EXPECT_EQ(table[8].arguments, (Args{"--shards", "2"}));
 }
 
-TEST(Names, EveryProgramHasItsExecutableInItsServiceFolder) {
+TEST(Names, EveryProgramHasAnUpwashExecutableName) {
   EXPECT_EQ(executable_name(Program::wake), "upwash-wake");
-  EXPECT_EQ(service_folder(Program::wake), "wake_field");
   for (Program p : {Program::recorder, Program::wake, Program::esc, Program::uav, Program::clock}) {
     EXPECT_EQ(executable_name(p).rfind("upwash-", 0), 0U);
-    EXPECT_FALSE(service_folder(p).empty());
   }
 }
 

@@ -39,8 +39,6 @@ enum class Program { recorder, wake, esc, uav, clock };
 
 /// The file name of `program`'s executable, e.g. "upwash-wake".
 std::string_view executable_name(Program program) noexcept;
-/// The folder under services/ that builds `program`, e.g. "wake_field".
-std::string_view service_folder(Program program) noexcept;
 
 /// One process of a run.
 struct ProcessSpec {
