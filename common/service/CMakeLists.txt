@@ -5,10 +5,9 @@ add_library(upwash_service STATIC
   src/invalid_data.cpp
   src/names.cpp
   src/progress.cpp
-  src/run_result.cpp
   src/runtime.cpp
   src/shutdown.cpp)
 add_library(upwash::service ALIAS upwash_service)
 target_include_directories(upwash_service PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(upwash_service PUBLIC upwash::dds upwash::config upwash::sim CLI11::CLI11 Threads::Threads)
+target_link_libraries(upwash_service PUBLIC upwash::dds upwash::config CLI11::CLI11 Threads::Threads)
 upwash_target_defaults(upwash_service)

@@ -9,9 +9,9 @@
 #include "upwash/dds/dds.hpp"
 #include "upwash/service/checks.hpp"
 #include "upwash/service/names.hpp"
-#include "upwash/service/run_result.hpp"
 #include "upwash/service/runtime.hpp"
 #include "upwash/sim/run_folder.hpp"
+#include "upwash/sim/run_tally.hpp"
 
 namespace upwash::recorder {
 namespace {
@@ -73,7 +73,7 @@ class RecorderNode {
         index_(sc_),
         writer_(writer),
         replies_csv_(dir / "drag_replies.csv", "tick,follower_id,request_id,delta_cl,delta_cd,status,shard"),
-        results_(sc_),
+        tally_(sc_, {}),
         rt_(ctx, std::string(service::kRecorderName)),
         infos_(rt_.participant()),
         poses_(rt_.participant()),
@@ -307,7 +307,7 @@ class RecorderNode {
                      r.status, r.shard);
       }
       if (ft.has_sample && ft.has_command && ft.has_state)
-        results_.add(i, k, sample_records_[i].relative_m, ft.sample.delta_cd_true, command_records_[i].command_m,
+        tally_.add(i, k, sample_records_[i].relative_m, ft.sample.delta_cd_true, command_records_[i].command_m,
                      state_records_[i].estimate.covariance);
       ft.has_sample = ft.has_reply = ft.has_command = ft.has_state = false;
     }
@@ -329,7 +329,7 @@ class RecorderNode {
     }
     aircraft.close();
     // The launcher adds the process list (docs/PROTOCOL.md step 8).
-    sim::write_summary(dir_, std::string(dds::vendor_name()), {}, sc_, results_.finish(ticks_total_));
+    sim::write_summary(dir_, std::string(dds::vendor_name()), {}, sc_, tally_.finish(ticks_total_));
   }
 
   const config::Scenario& sc_;
@@ -339,7 +339,7 @@ class RecorderNode {
   service::AircraftIndex index_;
   sim::RunFolderWriter& writer_;
   CsvFile replies_csv_;
-  service::RunResultBuilder results_;
+  sim::RunTally tally_;
   service::ServiceRuntime rt_;
   dds::Reader<dds::AircraftInfo> infos_;
   dds::Reader<dds::Pose> poses_;

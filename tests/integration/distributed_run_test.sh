@@ -32,6 +32,11 @@ same_as_lab() {  # same_as_lab RUN_DIR: poses.csv equals the in-process run's to
   [ -d "$tmp/lab" ] || "$lab" sim --scenario "$tmp/scenario.yaml" --out "$tmp/lab" --no-plot > /dev/null
   /usr/bin/python3 "$src/tests/integration/compare_runs.py" "$tmp/lab" "$1" --tol 1e-9
 }
+same_summary_as_lab() {  # same_summary_as_lab RUN_DIR: summary.json's followers equal the in-process run's
+  /usr/bin/python3 -c "
+import json; a=json.load(open('$tmp/lab/summary.json'))['followers']; b=json.load(open('$1/summary.json'))['followers']
+assert a == b, (a, b)"
+}
 
 case "$case_name" in
   same-as-in-process)
@@ -39,6 +44,7 @@ case "$case_name" in
     launch_run "$tmp/run"; rc=$?
     check "launch exits 0" test "$rc" -eq 0
     check "poses equal the in-process run" same_as_lab "$tmp/run"
+    check "summary equals the in-process run's" same_summary_as_lab "$tmp/run"
     check "both followers converge" converged "$tmp/run"
     check "summary names vendor and processes" /usr/bin/python3 -c "
 import json; s=json.load(open('$tmp/run/summary.json'))
@@ -62,6 +68,7 @@ names=[p['name'] for p in s['processes']]; assert len(names)==8 and all(p['exit_
     launch_run "$tmp/run" --shards 2; rc=$?
     check "two shards exit 0" test "$rc" -eq 0
     check "two shards: same poses" same_as_lab "$tmp/run"
+    check "two shards: same summary" same_summary_as_lab "$tmp/run"
     check "both shards answered" /usr/bin/python3 -c "
 import csv; shards={}
 for r in csv.DictReader(open('$tmp/run/drag_replies.csv')): shards.setdefault(r['follower_id'], set()).add(r['shard'])
@@ -81,6 +88,7 @@ assert len(shards)==2 and set().union(*shards.values())=={'0','1'} and all(len(s
     launch_run "$tmp/run" --fault uav/follower2=garbage; rc=$?
     check "run with a follower sending garbage exits 0" test "$rc" -eq 0
     check "garbage is ignored: same poses as the clean in-process run" same_as_lab "$tmp/run"
+    check "garbage is ignored: same summary" same_summary_as_lab "$tmp/run"
     check "run still converges" converged "$tmp/run"
     check "garbage was seen and counted" bash -c "cat '$tmp'/run/logs/*.log | grep -qi 'dropped'"
     ;;

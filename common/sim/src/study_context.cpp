@@ -88,8 +88,8 @@ StudyContext::StudyContext(const config::Scenario& scenario, CostSource source, 
 
 RunOptions StudyContext::run_options() const {
   RunOptions options;
-  options.find_optima = false;
-  options.known_optima = optima_;
+  options.tally.find_optima = false;
+  options.tally.known_optima = optima_;
   if (source_ == CostSource::Table) {
     // The lambda holds the tables by value (shared pointers): the options outlive nothing.
     options.cost_model = [tables = tables_](std::size_t follower, const Eigen::Vector3d& relative_m) {

@@ -3,6 +3,7 @@ upwash_add_test(sim_cost_table_test SOURCES cost_table_test.cpp LIBS upwash::sim
 upwash_add_test(sim_optimum_test SOURCES optimum_test.cpp LIBS upwash::sim)
 upwash_add_test(sim_formation_sim_test SOURCES formation_sim_test.cpp LIBS upwash::sim)
 upwash_add_test(sim_run_folder_test SOURCES run_folder_test.cpp LIBS upwash::sim)
+upwash_add_test(sim_run_tally_test SOURCES test_run_tally.cpp LIBS upwash::sim)
 upwash_add_test(sim_ekf_tuning_test SOURCES ekf_tuning_test.cpp LIBS upwash::sim)
 upwash_add_test(sim_noise_covariances_test SOURCES noise_covariances_test.cpp LIBS upwash::sim)
 upwash_add_test(sim_montecarlo_test SOURCES montecarlo_test.cpp LIBS upwash::sim)

@@ -36,7 +36,7 @@ TEST(FormationSim, SameScenarioSameNumbers) {
   sim::RunOptions oa, ob;
   oa.observer = &a;
   ob.observer = &b;
-  oa.find_optima = ob.find_optima = false;
+  oa.tally.find_optima = ob.tally.find_optima = false;
   sim::run_scenario(sc, oa);
   sim::run_scenario(sc, ob);
   ASSERT_EQ(a.poses.size(), 2000u);

@@ -1,5 +1,7 @@
 #include "upwash/sim/run_folder.hpp"
 
+#include "upwash/sim/formation_sim.hpp"
+
 #include <gtest/gtest.h>
 
 #include <fstream>

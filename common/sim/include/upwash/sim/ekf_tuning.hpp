@@ -26,7 +26,7 @@
 
 #include "upwash/config/scenario.hpp"
 #include "upwash/optim/optimiser.hpp"
-#include "upwash/sim/formation_sim.hpp"  // kEq30Weights
+#include "upwash/sim/run_tally.hpp"  // kEq30Weights
 #include "upwash/sim/noise_covariances.hpp"
 #include "upwash/sim/study_context.hpp"
 #include "upwash/sim/study_statistics.hpp"

@@ -3,7 +3,7 @@
 #pragma once
 
 #include "upwash/config/scenario.hpp"
-#include "upwash/sim/formation_sim.hpp"
+#include "upwash/sim/run_tally.hpp"
 #include "upwash/sim/records.hpp"
 
 #include <cstdio>
