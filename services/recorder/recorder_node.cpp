@@ -30,26 +30,6 @@ constexpr std::uint64_t kWallRing = 1024;
 constexpr std::uint64_t kWallStaleTicks = 32;
 static_assert(kWallStaleTicks < kWallRing);
 
-/// A CSV file written with the run folder's conventions (17 significant digits).
-class CsvFile {
- public:
-  CsvFile(const std::filesystem::path& path, const char* header) : file_(std::fopen(path.c_str(), "w")) {
-    if (!file_) throw std::runtime_error(path.string() + ": cannot be written");
-    std::fprintf(file_, "%s\n", header);
-  }
-  ~CsvFile() { close(); }
-  CsvFile(const CsvFile&) = delete;
-  CsvFile& operator=(const CsvFile&) = delete;
-  [[nodiscard]] std::FILE* get() const noexcept { return file_; }
-  void close() {
-    if (file_) std::fclose(file_);
-    file_ = nullptr;
-  }
-
- private:
-  std::FILE* file_;
-};
-
 /// What one follower produced for one tick: its sample and reply, and its ESC's command (for the
 /// next tick) and state.
 struct FollowerTick {
@@ -72,7 +52,6 @@ class RecorderNode {
         wall_(sc_.clock == config::ClockMode::Wall),
         index_(sc_),
         writer_(writer),
-        replies_csv_(dir / "drag_replies.csv", "tick,follower_id,request_id,delta_cl,delta_cd,status,shard"),
         tally_(sc_, {}),
         rt_(ctx, std::string(service::kRecorderName)),
         infos_(rt_.participant()),
@@ -302,9 +281,7 @@ class RecorderNode {
       }
       if (ft.has_reply) {
         const dds::DragReply& r = ft.reply;
-        std::fprintf(replies_csv_.get(), "%llu,%s,%llu,%.17g,%.17g,%d,%d\n", static_cast<unsigned long long>(k),
-                     r.follower_id.c_str(), static_cast<unsigned long long>(r.request_id), r.delta_cl, r.delta_cd,
-                     r.status, r.shard);
+        writer_.on_reply({k, r.follower_id, r.request_id, r.delta_cl, r.delta_cd, r.status, r.shard});
       }
       if (ft.has_sample && ft.has_command && ft.has_state)
         tally_.add(i, k, sample_records_[i].relative_m, ft.sample.delta_cd_true, command_records_[i].command_m,
@@ -319,15 +296,12 @@ class RecorderNode {
       std::fprintf(stderr, "%s: recorded %llu of %llu ticks\n", rt_.who().c_str(),
                    static_cast<unsigned long long>(emitted_), static_cast<unsigned long long>(ticks_total_));
     writer_.close();
-    replies_csv_.close();
-    CsvFile aircraft(dir_ / "aircraft.csv", "id,role,leader_id,span_m,area_m2,speed_mps,alpha_rad,lift_coefficient,oswald");
-    for (const auto& info : infos_held_) {
-      if (!info) continue;
-      std::fprintf(aircraft.get(), "%s,%s,%s,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n", info->id.c_str(),
-                   info->role == dds::AircraftRole::leader ? "leader" : "follower", info->leader_id.c_str(), info->span_m,
-                   info->area_m2, info->speed_mps, info->alpha_rad, info->lift_coefficient, info->oswald);
-    }
-    aircraft.close();
+    std::vector<sim::AircraftRecord> aircraft;
+    for (const auto& info : infos_held_)
+      if (info)
+        aircraft.push_back({info->id, info->role == dds::AircraftRole::leader, info->leader_id, info->span_m,
+                            info->area_m2, info->speed_mps, info->alpha_rad, info->lift_coefficient, info->oswald});
+    sim::write_aircraft(dir_, aircraft);
     // The launcher adds the process list (docs/PROTOCOL.md step 8).
     sim::write_summary(dir_, std::string(dds::vendor_name()), {}, sc_, tally_.finish(ticks_total_));
   }
@@ -338,7 +312,6 @@ class RecorderNode {
   bool wall_;
   service::AircraftIndex index_;
   sim::RunFolderWriter& writer_;
-  CsvFile replies_csv_;
   sim::RunTally tally_;
   service::ServiceRuntime rt_;
   dds::Reader<dds::AircraftInfo> infos_;
@@ -375,7 +348,7 @@ class RecorderNode {
 int run_recorder(const service::ServiceContext& ctx, const std::filesystem::path& out_dir) {
   std::unique_ptr<sim::RunFolderWriter> writer;
   try {
-    writer = std::make_unique<sim::RunFolderWriter>(out_dir, ctx.scenario);
+    writer = std::make_unique<sim::RunFolderWriter>(out_dir, ctx.scenario, sim::RunKind::Distributed);
   } catch (const std::runtime_error& e) {
     throw service::UsageError(std::string("--out: ") + e.what());
   }

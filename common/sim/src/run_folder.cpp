@@ -8,21 +8,31 @@
 
 namespace upwash::sim {
 
-struct RunFolderWriter::File {
-  File(const std::filesystem::path& path, const char* header) : handle(std::fopen(path.c_str(), "w")), name(path) {
+namespace {
+
+/// A CSV file of the run folder: created with its header line, closed once.
+struct CsvFile {
+  CsvFile(const std::filesystem::path& path, const char* header) : handle(std::fopen(path.c_str(), "w")) {
     if (!handle) throw std::runtime_error(path.string() + ": cannot be written");
     std::fprintf(handle, "%s\n", header);
   }
-  ~File() { close(); }
+  ~CsvFile() { close(); }
+  CsvFile(const CsvFile&) = delete;
+  CsvFile& operator=(const CsvFile&) = delete;
   void close() {
     if (handle) std::fclose(handle);
     handle = nullptr;
   }
   std::FILE* handle;
-  std::filesystem::path name;
 };
 
-RunFolderWriter::RunFolderWriter(const std::filesystem::path& dir, const config::Scenario& scenario) {
+}  // namespace
+
+struct RunFolderWriter::File : CsvFile {
+  using CsvFile::CsvFile;
+};
+
+RunFolderWriter::RunFolderWriter(const std::filesystem::path& dir, const config::Scenario& scenario, RunKind kind) {
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   if (ec) throw std::runtime_error(dir.string() + ": cannot be created: " + ec.message());
@@ -31,6 +41,8 @@ RunFolderWriter::RunFolderWriter(const std::filesystem::path& dir, const config:
   samples_ = std::make_unique<File>(dir / "drag_samples.csv", "tick,t,id,rel_x,rel_y,rel_z,cost,delta_cd_true,delta_cl");
   commands_ = std::make_unique<File>(dir / "esc_commands.csv", "tick,id,rel_y,rel_z");
   states_ = std::make_unique<File>(dir / "esc_state.csv", "tick,id,centre_y,centre_z,g1,g2,h11,h22,p11,p22,p33,p44");
+  if (kind == RunKind::Distributed)
+    replies_ = std::make_unique<File>(dir / "drag_replies.csv", "tick,follower_id,request_id,delta_cl,delta_cd,status,shard");
 }
 
 RunFolderWriter::~RunFolderWriter() = default;
@@ -58,9 +70,24 @@ void RunFolderWriter::on_esc_state(const EscStateRecord& r) {
                e.state[1], e.state[2], e.state[3], e.covariance[0], e.covariance[1], e.covariance[2], e.covariance[3]);
 }
 
+void RunFolderWriter::on_reply(const ReplyRecord& r) {
+  if (!replies_) throw std::logic_error("RunFolderWriter::on_reply: an in-process run folder has no drag replies");
+  std::fprintf(replies_->handle, "%llu,%s,%llu,%.17g,%.17g,%d,%d\n", static_cast<unsigned long long>(r.tick),
+               r.follower_id.c_str(), static_cast<unsigned long long>(r.request_id), r.delta_cl, r.delta_cd, r.status,
+               r.shard);
+}
+
 void RunFolderWriter::close() {
-  for (File* f : {poses_.get(), samples_.get(), commands_.get(), states_.get()})
+  for (File* f : {poses_.get(), samples_.get(), commands_.get(), states_.get(), replies_.get()})
     if (f) f->close();
+}
+
+void write_aircraft(const std::filesystem::path& dir, const std::vector<AircraftRecord>& aircraft) {
+  CsvFile file(dir / "aircraft.csv", "id,role,leader_id,span_m,area_m2,speed_mps,alpha_rad,lift_coefficient,oswald");
+  for (const AircraftRecord& a : aircraft)
+    std::fprintf(file.handle, "%s,%s,%s,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n", a.id.c_str(),
+                 a.leader ? "leader" : "follower", a.leader_id.c_str(), a.span_m, a.area_m2, a.speed_mps, a.alpha_rad,
+                 a.lift_coefficient, a.oswald);
 }
 
 void write_summary(const std::filesystem::path& dir, const std::string& vendor, const std::vector<ProcessRecord>& processes,

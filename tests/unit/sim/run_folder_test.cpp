@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <iterator>
 #include <unistd.h>
 #include <nlohmann/json.hpp>
 
@@ -54,4 +55,41 @@ TEST(RunFolder, UnwritableFolderIsRefusedWithItsPath) {
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("/proc/upwash-cannot-write-here"), std::string::npos);
   }
+}
+
+TEST(RunFolder, DistributedRunsAlsoKeepRepliesAndAircraft) {
+  const config::Scenario sc = config::paper_single_scenario();
+  const auto dir = std::filesystem::temp_directory_path() / ("upwash_run_folder_dds_test_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  {
+    sim::RunFolderWriter writer(dir, sc, sim::RunKind::Distributed);
+    writer.on_reply({7, "follower1", 8, -0.25, 0.1, 0, 1});
+    writer.close();
+    sim::write_aircraft(dir, {{"leader", true, "", 9.144, 27.8709, 152, 0.1, 0.2, 0.95},
+                              {"follower1", false, "leader", 1, 2, 3, 4, 5, 6}});
+  }
+  auto text = [&](const char* name) {
+    std::ifstream in(dir / name);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  };
+  EXPECT_EQ(text("drag_replies.csv"),
+            "tick,follower_id,request_id,delta_cl,delta_cd,status,shard\n"
+            "7,follower1,8,-0.25,0.10000000000000001,0,1\n");
+  EXPECT_EQ(text("aircraft.csv"),
+            "id,role,leader_id,span_m,area_m2,speed_mps,alpha_rad,lift_coefficient,oswald\n"
+            "leader,leader,,9.1440000000000001,27.870899999999999,152,0.10000000000000001,0.20000000000000001,"
+            "0.94999999999999996\n"
+            "follower1,follower,leader,1,2,3,4,5,6\n");
+  std::filesystem::remove_all(dir);
+}
+
+TEST(RunFolder, InProcessRunsHaveNoReplies) {
+  const config::Scenario sc = config::paper_single_scenario();
+  const auto dir = std::filesystem::temp_directory_path() / ("upwash_run_folder_sim_test_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  sim::RunFolderWriter writer(dir, sc);
+  EXPECT_FALSE(std::filesystem::exists(dir / "drag_replies.csv"));
+  EXPECT_THROW(writer.on_reply({}), std::logic_error);
+  writer.close();
+  std::filesystem::remove_all(dir);
 }

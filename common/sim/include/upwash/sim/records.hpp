@@ -44,6 +44,30 @@ struct EscStateRecord {
   esc::Estimate estimate;
 };
 
+/// A drag reply as a distributed run's recorder took it (the in-process run has no replies).
+struct ReplyRecord {
+  std::uint64_t tick = 0;
+  std::string follower_id;
+  std::uint64_t request_id = 0;
+  double delta_cl = 0.0;
+  double delta_cd = 0.0;
+  int status = 0;  ///< the reply's drag status (0: ok)
+  int shard = 0;   ///< the wake-field shard that answered
+};
+
+/// An aircraft of a distributed run as it announced itself.
+struct AircraftRecord {
+  std::string id;
+  bool leader = false;
+  std::string leader_id;  ///< aircraft flown behind; empty for the lead aircraft
+  double span_m = 0.0;
+  double area_m2 = 0.0;
+  double speed_mps = 0.0;
+  double alpha_rad = 0.0;
+  double lift_coefficient = 0.0;
+  double oswald = 0.0;
+};
+
 /// Receives a run's records as they are made.
 class RunObserver {
  public:

@@ -1,4 +1,4 @@
-// A run folder on disk: scenario.yaml, one CSV per topic, summary.json (DESIGN.md section 8).
+// A run folder on disk: scenario.yaml, one CSV per topic, aircraft.csv, summary.json (DESIGN.md section 8).
 // Both the in-process run (upwash-lab sim) and the DDS recorder write it, so they compare file to file.
 #pragma once
 
@@ -21,11 +21,16 @@ struct ProcessRecord {
   int exit_code = 0;
 };
 
+/// Which run writes the folder: a distributed run also keeps the drag replies.
+enum class RunKind { InProcess, Distributed };
+
 /// Writes a run's records as CSV (17 significant digits, so files compare to 1e-9 m).
 class RunFolderWriter final : public RunObserver {
  public:
-  /// Creates `dir` (and parents) and opens the CSVs. Throws std::runtime_error naming the path.
-  RunFolderWriter(const std::filesystem::path& dir, const config::Scenario& scenario);
+  /// Creates `dir` (and parents) and opens the CSVs (a distributed run's also drag_replies.csv).
+  /// Throws std::runtime_error naming the path.
+  RunFolderWriter(const std::filesystem::path& dir, const config::Scenario& scenario,
+                  RunKind kind = RunKind::InProcess);
   ~RunFolderWriter() override;
   RunFolderWriter(const RunFolderWriter&) = delete;
   RunFolderWriter& operator=(const RunFolderWriter&) = delete;
@@ -34,13 +39,18 @@ class RunFolderWriter final : public RunObserver {
   void on_sample(const SampleRecord& r) override;
   void on_command(const CommandRecord& r) override;
   void on_esc_state(const EscStateRecord& r) override;
+  /// A row of drag_replies.csv; only for RunKind::Distributed (throws std::logic_error otherwise).
+  void on_reply(const ReplyRecord& r);
   /// Flush and close the CSVs.
   void close();
 
  private:
   struct File;
-  std::unique_ptr<File> poses_, samples_, commands_, states_;
+  std::unique_ptr<File> poses_, samples_, commands_, states_, replies_;
 };
+
+/// Writes aircraft.csv: the aircraft of a distributed run, one row each, in the order given.
+void write_aircraft(const std::filesystem::path& dir, const std::vector<AircraftRecord>& aircraft);
 
 /// Writes summary.json: vendor, processes and per-follower results (converged, t_converge_s,
 /// final_offset_b, drag_reduction_pct, plus the optimum and the other convergence figures).
