@@ -1,10 +1,10 @@
 // upwash-lab montecarlo: the paper's Fig. 12 study. Closed-loop NR-ESC runs of a formation from
-// random initial positions of its followers (region and checks: common/sim/include/upwash/sim/montecarlo.hpp).
+// random initial positions of its followers (region and checks: common/study/include/upwash/study/montecarlo.hpp).
 #include "lab.hpp"
 #include "tuned_option.hpp"
 
 #include "upwash/config/scenario.hpp"
-#include "upwash/sim/montecarlo.hpp"
+#include "upwash/study/montecarlo.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -32,10 +32,10 @@ struct Options {
 /// Keep one path point every this many ticks in --out (0.1 s at 1 kHz): enough for Fig. 12.
 constexpr int kPathEveryTicks = 100;
 
-nlohmann::json percentiles_json(const sim::Percentiles& p) { return {{"p50", p.p50}, {"p90", p.p90}, {"max", p.max}}; }
+nlohmann::json percentiles_json(const study::Percentiles& p) { return {{"p50", p.p50}, {"p90", p.p90}, {"max", p.max}}; }
 
-nlohmann::json summary_json(const config::Scenario& sc, const Options& o, const sim::MonteCarloResult& r) {
-  const sim::MonteCarloSummary& s = r.summary;
+nlohmann::json summary_json(const config::Scenario& sc, const Options& o, const study::MonteCarloResult& r) {
+  const study::MonteCarloSummary& s = r.summary;
   const double b = sc.leader.aircraft.span_m;
   nlohmann::json followers = nlohmann::json::array();
   for (std::size_t i = 0; i < sc.followers.size(); ++i)
@@ -57,7 +57,7 @@ nlohmann::json summary_json(const config::Scenario& sc, const Options& o, const 
           {"wall_s", r.wall_s}};
 }
 
-void write_out(const std::filesystem::path& dir, const nlohmann::json& summary, const sim::MonteCarloResult& r,
+void write_out(const std::filesystem::path& dir, const nlohmann::json& summary, const study::MonteCarloResult& r,
                double dt_s) {
   std::filesystem::create_directories(dir);
   std::FILE* runs = std::fopen((dir / "runs.csv").c_str(), "w");
@@ -66,8 +66,8 @@ void write_out(const std::filesystem::path& dir, const nlohmann::json& summary, 
   std::fprintf(runs, "run,follower,start_y_b,start_z_b,converged,t_converge_s,final_y_b,final_z_b,final_error_b,"
                      "drag_reduction_pct,envelope_violation_ticks\n");
   std::fprintf(paths, "run,follower,t_s,y_b,z_b\n");
-  for (const sim::MonteCarloRun& run : r.runs)
-    for (const sim::MonteCarloFollower& f : run.followers) {
+  for (const study::MonteCarloRun& run : r.runs)
+    for (const study::MonteCarloFollower& f : run.followers) {
       std::fprintf(runs, "%d,%s,%.6f,%.6f,%d,%.4f,%.6f,%.6f,%.6f,%.3f,%llu\n", run.index, f.id.c_str(), f.start_b.x(),
                    f.start_b.y(), f.converged ? 1 : 0, f.t_converge_s, f.final_b.x(), f.final_b.y(), f.final_error_b,
                    f.drag_reduction_pct, static_cast<unsigned long long>(f.envelope_violation_ticks));
@@ -89,12 +89,12 @@ int run(const Options& o) {
   if (o.runs < 1) throw std::invalid_argument("--runs must be >= 1");
   if (o.y_range_b.size() != 2 || o.z_range_b.size() != 2)
     throw std::invalid_argument("--y-range and --z-range take two numbers (spans)");
-  sim::MonteCarloSettings s;
+  study::MonteCarloSettings s;
   s.runs = o.runs;
   s.seed = o.seed;
   s.threads = o.threads;
   s.region = {o.y_range_b[0], o.y_range_b[1], o.z_range_b[0], o.z_range_b[1]};
-  s.source = sim::parse_cost_source(o.cost_model);
+  s.source = study::parse_cost_source(o.cost_model);
   s.path_every_ticks = o.out_dir.empty() ? 0 : kPathEveryTicks;
   const double b = sc.leader.aircraft.span_m;
   // Every start the region can draw must be a legal start: inside each follower's envelope box.
@@ -109,13 +109,13 @@ int run(const Options& o) {
   }
   Progress progress("montecarlo");
   s.progress = [&](int done, int total) { progress.update(static_cast<double>(done) / total); };
-  const sim::MonteCarloResult result = sim::run_monte_carlo(sc, s);
+  const study::MonteCarloResult result = study::run_monte_carlo(sc, s);
   const nlohmann::json summary = summary_json(sc, o, result);
   if (!o.out_dir.empty()) {
     nlohmann::json full = summary;
     full["per_run"] = nlohmann::json::array();
-    for (const sim::MonteCarloRun& run : result.runs)
-      for (const sim::MonteCarloFollower& f : run.followers)
+    for (const study::MonteCarloRun& run : result.runs)
+      for (const study::MonteCarloFollower& f : run.followers)
         full["per_run"].push_back({{"run", run.index},
                                    {"follower", f.id},
                                    {"start_b", {f.start_b.x(), f.start_b.y()}},
@@ -130,7 +130,7 @@ int run(const Options& o) {
     std::printf("%s\n", summary.dump().c_str());
     return 0;
   }
-  const sim::MonteCarloSummary& m = result.summary;
+  const study::MonteCarloSummary& m = result.summary;
   std::printf("montecarlo %s: %d runs, seed %llu, cost model %s\n", sc.name.c_str(), m.runs,
               static_cast<unsigned long long>(o.seed), o.cost_model.c_str());
   std::printf("  starts: |y| uniform in [%.2f, %.2f] b, z uniform in [%.2f, %.2f] b, on each follower's side, at its x\n",

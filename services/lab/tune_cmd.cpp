@@ -1,10 +1,10 @@
 // upwash-lab tune: the paper's section 5.2 / Table 1 experiment. Tunes the Newton-Raphson ESC's EKF
 // noise covariances Q and R with GA, PSO, PIO or IPIO on the fitness J of eq (30) from both starts
-// (search space, fitness and penalty: common/sim/include/upwash/sim/ekf_tuning.hpp).
+// (search space, fitness and penalty: common/study/include/upwash/study/ekf_tuning.hpp).
 #include "lab.hpp"
 
 #include "upwash/config/scenario.hpp"
-#include "upwash/sim/ekf_tuning.hpp"
+#include "upwash/study/ekf_tuning.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -55,13 +55,13 @@ Eigen::Vector2d parse_start(const std::string& text) {
   }
 }
 
-nlohmann::json covariances_json(const sim::NoiseCovariances& c) {
+nlohmann::json covariances_json(const study::NoiseCovariances& c) {
   return {{"q_diag", {c.q_diag[0], c.q_diag[1], c.q_diag[2], c.q_diag[3]}}, {"r_diag", c.r_diag}};
 }
 
-nlohmann::json evaluation_json(const sim::TuningEvaluation& e) {
+nlohmann::json evaluation_json(const study::TuningEvaluation& e) {
   nlohmann::json starts = nlohmann::json::array();
-  for (const sim::StartOutcome& s : e.starts)
+  for (const study::StartOutcome& s : e.starts)
     starts.push_back({{"start_b", {s.start_b.x(), s.start_b.y()}},
                       {"j", s.j},
                       {"converged", s.converged},
@@ -82,26 +82,26 @@ std::string format_list(const std::vector<double>& values, const char* format) {
 
 /// Everything the output needs about one algorithm's study.
 struct AlgorithmReport {
-  sim::TuningStudy study;
-  sim::NoiseCovariances tuned;
-  sim::TuningEvaluation best_run;      // the tuned point, re-run on the study's cost model
-  sim::TuningEvaluation wake_check;    // the same on the full wake model (if checked)
+  study::TuningStudy study;
+  study::NoiseCovariances tuned;
+  study::TuningEvaluation best_run;      // the tuned point, re-run on the study's cost model
+  study::TuningEvaluation wake_check;    // the same on the full wake model (if checked)
   bool have_wake_check = false;
   std::vector<int> at_bounds;
-  sim::Sensitivity sensitivity;
+  study::Sensitivity sensitivity;
   bool have_sensitivity = false;
 };
 
 /// J at the box's lower corner (every Q and R at its smallest): J of eq (30) falls with the level of
 /// Q and R, so this is the point a tuned result has to beat to be more than a corner.
 struct CornerCheck {
-  sim::TuningEvaluation lower;
+  study::TuningEvaluation lower;
 };
 
-nlohmann::json report_json(const sim::TuningProblem& problem, const AlgorithmReport& r, const CornerCheck& corner) {
-  const sim::Spread spread = sim::spread_of(r.study.final_fitness());
+nlohmann::json report_json(const study::TuningProblem& problem, const AlgorithmReport& r, const CornerCheck& corner) {
+  const study::Spread spread = study::spread_of(r.study.final_fitness());
   nlohmann::json repeats = nlohmann::json::array();
-  for (const sim::TuningRepeat& rep : r.study.repeats)
+  for (const study::TuningRepeat& rep : r.study.repeats)
     repeats.push_back({{"seed", rep.seed},
                        {"best_j", rep.result.best_f},
                        {"best_j_per_iteration", rep.result.best_f_history},
@@ -130,7 +130,7 @@ nlohmann::json report_json(const sim::TuningProblem& problem, const AlgorithmRep
                    {"penalty_per_start", problem.penalty()},
                    {"box_log10", {{"names", names}, {"lower", problem.space().bounds().lower},
                                   {"upper", problem.space().bounds().upper}}},
-                   {"cost_model", std::string(sim::to_string(problem.context().source()))}};
+                   {"cost_model", std::string(study::to_string(problem.context().source()))}};
   j["lower_corner"] = evaluation_json(corner.lower);
   if (r.have_wake_check) j["wake_model_check"] = evaluation_json(r.wake_check);
   if (r.have_sensitivity) {
@@ -150,7 +150,7 @@ void write_data(const std::filesystem::path& dir, const std::vector<AlgorithmRep
   std::fprintf(f, "algorithm,repeat,iteration,phase,individual,j,evaluated\n");
   for (const AlgorithmReport& r : reports)
     for (std::size_t k = 0; k < r.study.repeats.size(); ++k) {
-      const sim::TuningRepeat& rep = r.study.repeats[k];
+      const study::TuningRepeat& rep = r.study.repeats[k];
       for (std::size_t t = 0; t < rep.result.best_f_history.size(); ++t)
         std::fprintf(h, "%s,%zu,%llu,%zu,%.10g\n", r.study.algorithm.c_str(), k + 1,
                      static_cast<unsigned long long>(rep.seed), t, rep.result.best_f_history[t]);
@@ -163,10 +163,10 @@ void write_data(const std::filesystem::path& dir, const std::vector<AlgorithmRep
   std::fclose(f);
 }
 
-std::string describe_evaluation(const sim::TuningEvaluation& e) {
+std::string describe_evaluation(const study::TuningEvaluation& e) {
   std::string out;
   char line[200];
-  for (const sim::StartOutcome& s : e.starts) {
+  for (const study::StartOutcome& s : e.starts) {
     if (s.converged)
       std::snprintf(line, sizeof line, "    start (%.2f b, %.2f b): J %.5g, converged in %.2f s\n", s.start_b.x(),
                     s.start_b.y(), s.j, s.t_converge_s);
@@ -178,10 +178,10 @@ std::string describe_evaluation(const sim::TuningEvaluation& e) {
   return out;
 }
 
-std::string tuned_text(const sim::TuningProblem& problem, const AlgorithmReport& r, const CornerCheck& corner) {
+std::string tuned_text(const study::TuningProblem& problem, const AlgorithmReport& r, const CornerCheck& corner) {
   std::ostringstream out;
   char line[256];
-  const sim::TuningRepeat& best = r.study.best();
+  const study::TuningRepeat& best = r.study.best();
   out << "tuned by " << r.study.algorithm << " (repeat seed " << best.seed << "):\n";
   std::snprintf(line, sizeof line, "  Q = diag(%.4g, %.4g, %.4g, %.4g)\n", r.tuned.q_diag[0], r.tuned.q_diag[1],
                 r.tuned.q_diag[2], r.tuned.q_diag[3]);
@@ -205,7 +205,7 @@ std::string tuned_text(const sim::TuningProblem& problem, const AlgorithmReport&
                 r.best_run.fitness < corner.lower.fitness ? "below it (better than the corner)"
                                                           : "above it (the corner is at least as good)");
   out << line;
-  out << "  " << sim::to_string(problem.context().source()) << " cost model:\n" << describe_evaluation(r.best_run);
+  out << "  " << study::to_string(problem.context().source()) << " cost model:\n" << describe_evaluation(r.best_run);
   if (r.have_wake_check) {
     std::snprintf(line, sizeof line, "  full wake model (check): J sum %.5g (%+.2f %% vs the table)\n",
                   r.wake_check.j_sum, 100.0 * (r.wake_check.j_sum / r.best_run.j_sum - 1.0));
@@ -230,25 +230,25 @@ int run(const Options& o) {
   if (o.iterations < 1) throw std::invalid_argument("--iterations must be >= 1");
   std::vector<std::string> algorithms = o.compare ? kCompareOrder : std::vector<std::string>{o.algorithm};
   for (const std::string& a : algorithms) (void)optim::parse_algorithm(a);  // refuse a bad name before any work
-  sim::TuningFitnessSettings fitness;
+  study::TuningFitnessSettings fitness;
   if (!o.starts.empty()) {
     fitness.starts_b.clear();
     for (const std::string& s : o.starts) fitness.starts_b.push_back(parse_start(s));
   }
-  const sim::CostSource source = sim::parse_cost_source(o.cost_model);
+  const study::CostSource source = study::parse_cost_source(o.cost_model);
   if (!(o.q_decades > 0.0) || !(o.r_decades > 0.0)) throw std::invalid_argument("--q-decades and --r-decades must be > 0");
-  sim::TuningSpace space = sim::TuningSpace::centred_on(sc.followers.at(0).nr);
+  study::TuningSpace space = study::TuningSpace::centred_on(sc.followers.at(0).nr);
   space.q_half_width_decades = 0.5 * o.q_decades;
   space.r_half_width_decades = 0.5 * o.r_decades;
-  const sim::TuningProblem problem(sc, source, space, fitness);
-  std::unique_ptr<sim::TuningProblem> wake_problem;
-  if (!o.no_check && source != sim::CostSource::WakeModel)
-    wake_problem = std::make_unique<sim::TuningProblem>(sc, sim::CostSource::WakeModel, space, fitness);
+  const study::TuningProblem problem(sc, source, space, fitness);
+  std::unique_ptr<study::TuningProblem> wake_problem;
+  if (!o.no_check && source != study::CostSource::WakeModel)
+    wake_problem = std::make_unique<study::TuningProblem>(sc, study::CostSource::WakeModel, space, fitness);
 
   const CornerCheck corner{problem.evaluate(problem.space().decode(problem.space().bounds().lower))};
   std::vector<AlgorithmReport> reports;
   for (const std::string& name : algorithms) {
-    sim::TuningRunSettings s;
+    study::TuningRunSettings s;
     s.algorithm = optim::parse_algorithm(name);
     s.repeats = o.repeats;
     s.seed = o.seed;
@@ -259,17 +259,17 @@ int run(const Options& o) {
     Progress progress("tune " + name);
     s.progress = [&](int done, int total) { progress.update(static_cast<double>(done) / total); };
     AlgorithmReport r;
-    r.study = sim::run_tuning(problem, s);
+    r.study = study::run_tuning(problem, s);
     const optim::Point& x = r.study.best().result.best_x;
     r.tuned = problem.space().decode(x);
     r.best_run = problem.evaluate(r.tuned);
-    r.at_bounds = sim::bound_contacts(problem.space().bounds(), x);
+    r.at_bounds = study::bound_contacts(problem.space().bounds(), x);
     if (wake_problem) {
       r.wake_check = wake_problem->evaluate(r.tuned);
       r.have_wake_check = true;
     }
     if (o.sensitivity_step > 0.0) {
-      r.sensitivity = sim::sensitivity(problem, x, o.sensitivity_step, o.threads);
+      r.sensitivity = study::sensitivity(problem, x, o.sensitivity_step, o.threads);
       r.have_sensitivity = true;
     }
     reports.push_back(std::move(r));
@@ -293,7 +293,7 @@ int run(const Options& o) {
             << "fitness " << r.study.best().result.best_f << " (J of eq 30 over " << fitness.starts_b.size()
             << " starts + penalties), scenario " << sc.name << "\n"
             << "paste under a follower's `nr:` key, or pass with `upwash-lab sim|compare --tuned FILE`";
-    sim::save_tuned_file(o.out_file, r.tuned, comment.str());
+    study::save_tuned_file(o.out_file, r.tuned, comment.str());
   }
   if (!o.data_dir.empty()) {
     write_data(o.data_dir, reports);
@@ -323,7 +323,7 @@ int run(const Options& o) {
               "         + %.4g per start that does not converge; cost model: %s\n"
               "box: %zu log10 exponents, Q entries %.3g decades wide, R entries %.3g, centred on Q = diag(%.3g, %.3g, "
               "%.3g, %.3g), R = %.3g\n",
-              starts_text.c_str(), problem.penalty(), std::string(sim::to_string(source)).c_str(),
+              starts_text.c_str(), problem.penalty(), std::string(study::to_string(source)).c_str(),
               problem.space().dimensions(), o.q_decades, o.r_decades, std::pow(10.0, space.q_centre_log10[0]),
               std::pow(10.0, space.q_centre_log10[1]), std::pow(10.0, space.q_centre_log10[2]),
               std::pow(10.0, space.q_centre_log10[3]), std::pow(10.0, space.r_centre_log10));
@@ -334,7 +334,7 @@ int run(const Options& o) {
     std::printf("%-9s %12s %12s %12s %12s %12s %8s %9s\n", "algorithm", "best J", "median J", "p25 J", "p75 J", "worst J",
                 "evals", "wall [s]");
     for (const AlgorithmReport& r : reports) {
-      const sim::Spread s = sim::spread_of(r.study.final_fitness());
+      const study::Spread s = study::spread_of(r.study.final_fitness());
       std::printf("%-9s %12.5g %12.5g %12.5g %12.5g %12.5g %8ld %9.1f\n", r.study.algorithm.c_str(), s.best, s.median,
                   s.p25, s.p75, s.worst, r.study.evaluations(), r.study.wall_s);
     }
@@ -343,8 +343,8 @@ int run(const Options& o) {
       std::vector<double> medians;
       for (std::size_t t = 0; t < r.study.repeats.front().result.best_f_history.size(); ++t) {
         std::vector<double> at_t;
-        for (const sim::TuningRepeat& rep : r.study.repeats) at_t.push_back(rep.result.best_f_history[t]);
-        medians.push_back(sim::quantile(at_t, 0.5));
+        for (const study::TuningRepeat& rep : r.study.repeats) at_t.push_back(rep.result.best_f_history[t]);
+        medians.push_back(study::quantile(at_t, 0.5));
       }
       std::printf("  %-5s %s\n", r.study.algorithm.c_str(), format_list(medians, "%.4g").c_str());
     }
@@ -354,12 +354,12 @@ int run(const Options& o) {
     std::printf("%-6s %-6s %12s %6s %8s  best J after each iteration (0 = initial population)\n", "repeat", "seed",
                 "best J", "evals", "wall[s]");
     for (std::size_t k = 0; k < r.study.repeats.size(); ++k) {
-      const sim::TuningRepeat& rep = r.study.repeats[k];
+      const study::TuningRepeat& rep = r.study.repeats[k];
       std::printf("%-6zu %-6llu %12.5g %6ld %8.2f  %s\n", k + 1, static_cast<unsigned long long>(rep.seed),
                   rep.result.best_f, rep.result.evaluations, rep.wall_s,
                   format_list(rep.result.best_f_history, "%.4g").c_str());
     }
-    const sim::Spread s = sim::spread_of(r.study.final_fitness());
+    const study::Spread s = study::spread_of(r.study.final_fitness());
     std::printf("\nbest J %.5g, median %.5g, p25 %.5g, p75 %.5g, worst %.5g; %ld evaluations in %.1f s (%.0f / s)\n\n",
                 s.best, s.median, s.p25, s.p75, s.worst, r.study.evaluations(), r.study.wall_s,
                 static_cast<double>(r.study.evaluations()) / r.study.wall_s);

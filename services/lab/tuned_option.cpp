@@ -1,6 +1,6 @@
 #include "tuned_option.hpp"
 
-#include "upwash/sim/noise_covariances.hpp"
+#include "upwash/study/noise_covariances.hpp"
 
 #include <stdexcept>
 
@@ -13,8 +13,8 @@ void add_tuned_option(CLI::App& cmd, std::string& path) {
 
 void apply_tuned_file(config::Scenario& scenario, const std::string& path) {
   if (path.empty()) return;
-  const sim::NoiseCovariances tuned = sim::load_tuned_file(path);
-  if (sim::apply_to_newton_raphson_followers(scenario, tuned) == 0)
+  const study::NoiseCovariances tuned = study::load_tuned_file(path);
+  if (study::apply_to_newton_raphson_followers(scenario, tuned) == 0)
     throw std::invalid_argument(path + ": the scenario has no Newton-Raphson follower to apply it to");
 }
 

@@ -12,7 +12,7 @@ namespace upwash::lab {
 /// Registers --tuned on `cmd`, storing the path in `path`.
 void add_tuned_option(CLI::App& cmd, std::string& path);
 /// Applies the tuned file at `path` (no-op when empty) to `scenario`'s Newton-Raphson followers.
-/// Throws sim::TunedFileError (bad file) or std::invalid_argument (R size does not fit, or no
+/// Throws study::TunedFileError (bad file) or std::invalid_argument (R size does not fit, or no
 /// Newton-Raphson follower to apply it to).
 void apply_tuned_file(config::Scenario& scenario, const std::string& path);
 

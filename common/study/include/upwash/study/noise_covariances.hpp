@@ -16,7 +16,7 @@
 #include <string>
 #include <vector>
 
-namespace upwash::sim {
+namespace upwash::study {
 
 /// Q (per tick) and R (per delayed-difference row) of the Newton-Raphson ESC's EKF.
 struct NoiseCovariances {
@@ -47,4 +47,4 @@ NoiseCovariances load_tuned_file(const std::string& path);
 /// entries for one of them.
 int apply_to_newton_raphson_followers(config::Scenario& scenario, const NoiseCovariances& covariances);
 
-}  // namespace upwash::sim
+}  // namespace upwash::study

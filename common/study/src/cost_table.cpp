@@ -1,10 +1,10 @@
-#include "upwash/sim/cost_table.hpp"
+#include "upwash/study/cost_table.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
-namespace upwash::sim {
+namespace upwash::study {
 
 CostTable::CostTable(const aero::WakeModel& model, const aero::AircraftParams& leader,
                      const aero::AircraftParams& follower, const CostTableSpec& spec)
@@ -58,4 +58,4 @@ double CostTable::delta_cd(double y_m, double z_m) const {
   return sum;
 }
 
-}  // namespace upwash::sim
+}  // namespace upwash::study

@@ -1,10 +1,10 @@
-#include "upwash/sim/study_statistics.hpp"
+#include "upwash/study/study_statistics.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
-namespace upwash::sim {
+namespace upwash::study {
 
 double quantile(std::vector<double> values, double q) {
   if (values.empty()) return std::numeric_limits<double>::quiet_NaN();
@@ -22,4 +22,4 @@ Spread spread_of(const std::vector<double>& values) {
           quantile(values, 1.0)};
 }
 
-}  // namespace upwash::sim
+}  // namespace upwash::study

@@ -13,16 +13,16 @@
 #pragma once
 
 #include "upwash/config/scenario.hpp"
-#include "upwash/sim/cost_table.hpp"
 #include "upwash/sim/formation_sim.hpp"
 #include "upwash/sim/optimum.hpp"
+#include "upwash/study/cost_table.hpp"
 
 #include <memory>
 #include <string>
 #include <string_view>
 #include <vector>
 
-namespace upwash::sim {
+namespace upwash::study {
 
 /// Where a study's runs take their true Delta C_D from.
 enum class CostSource {
@@ -35,7 +35,7 @@ CostSource parse_cost_source(std::string_view name);
 /// Inverse of parse_cost_source.
 std::string_view to_string(CostSource source);
 
-/// Node spacing of the study tables [spans]: the spacing tests/unit/sim/cost_table_test.cpp
+/// Node spacing of the study tables [spans]: the spacing tests/unit/study/test_cost_table.cpp
 /// checks to 1e-4 of the follower's own induced drag.
 inline constexpr double kStudyTableStep_b = 0.02;
 
@@ -51,20 +51,20 @@ class StudyContext {
   /// Run options for a scenario with the same followers (count, x, side, aircraft, envelope) as the
   /// one given to the constructor: known optima, and the table as cost model if the source is Table.
   /// Starts, controllers and their parameters may differ.
-  [[nodiscard]] RunOptions run_options() const;
+  [[nodiscard]] sim::RunOptions run_options() const;
   /// The source the runs use.
   [[nodiscard]] CostSource source() const { return source_; }
   /// The optimum of each follower, in scenario order.
-  [[nodiscard]] const std::vector<Optimum>& optima() const { return optima_; }
+  [[nodiscard]] const std::vector<sim::Optimum>& optima() const { return optima_; }
   /// Delta C_D the runs see for follower `index` at `relative_m` (leader's body frame) [-].
   [[nodiscard]] double delta_cd(std::size_t index, const Eigen::Vector3d& relative_m) const;
 
  private:
   CostSource source_;
-  std::vector<Optimum> optima_;
+  std::vector<sim::Optimum> optima_;
   std::vector<std::shared_ptr<const CostTable>> tables_;  // per follower (shared between equal x)
   std::shared_ptr<const aero::WakeModel> model_;           // for delta_cd() with CostSource::WakeModel
   config::Scenario scenario_;                              // for delta_cd() with CostSource::WakeModel
 };
 
-}  // namespace upwash::sim
+}  // namespace upwash::study

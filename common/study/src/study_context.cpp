@@ -1,10 +1,10 @@
-#include "upwash/sim/study_context.hpp"
+#include "upwash/study/study_context.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
-namespace upwash::sim {
+namespace upwash::study {
 namespace {
 
 /// Margin of a table around the envelope box [spans]: room for a second-order autopilot's
@@ -50,7 +50,7 @@ StudyContext::StudyContext(const config::Scenario& scenario, CostSource source, 
                          same_aircraft(scenario.followers[same].aircraft, f.aircraft)))
       ++same;
     optima_.push_back(same < i ? optima_[same]
-                               : find_optimum(*model_, leader, f.aircraft, f.start_m.x(), side));
+                               : sim::find_optimum(*model_, leader, f.aircraft, f.start_m.x(), side));
   }
   if (source_ != CostSource::Table) return;
 
@@ -86,8 +86,8 @@ StudyContext::StudyContext(const config::Scenario& scenario, CostSource source, 
   }
 }
 
-RunOptions StudyContext::run_options() const {
-  RunOptions options;
+sim::RunOptions StudyContext::run_options() const {
+  sim::RunOptions options;
   options.tally.find_optima = false;
   options.tally.known_optima = optima_;
   if (source_ == CostSource::Table) {
@@ -106,4 +106,4 @@ double StudyContext::delta_cd(std::size_t index, const Eigen::Vector3d& relative
       .delta_cd;
 }
 
-}  // namespace upwash::sim
+}  // namespace upwash::study

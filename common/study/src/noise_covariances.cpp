@@ -1,4 +1,4 @@
-#include "upwash/sim/noise_covariances.hpp"
+#include "upwash/study/noise_covariances.hpp"
 
 #include <yaml-cpp/yaml.h>
 
@@ -7,7 +7,7 @@
 #include <fstream>
 #include <sstream>
 
-namespace upwash::sim {
+namespace upwash::study {
 namespace {
 
 std::string number_text(double v) {
@@ -98,4 +98,4 @@ int apply_to_newton_raphson_followers(config::Scenario& scenario, const NoiseCov
   return changed;
 }
 
-}  // namespace upwash::sim
+}  // namespace upwash::study

@@ -3,7 +3,7 @@
 
 #include <vector>
 
-namespace upwash::sim {
+namespace upwash::study {
 
 /// The q-quantile (q in [0, 1]) of `values` with linear interpolation between order statistics
 /// (numpy's default, "type 7"); NaN for an empty list. Non-finite values sort as usual (+inf last).
@@ -19,4 +19,4 @@ struct Spread {
 /// The Spread of `values` (NaN everywhere when empty).
 Spread spread_of(const std::vector<double>& values);
 
-}  // namespace upwash::sim
+}  // namespace upwash::study

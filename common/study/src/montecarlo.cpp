@@ -1,4 +1,4 @@
-#include "upwash/sim/montecarlo.hpp"
+#include "upwash/study/montecarlo.hpp"
 
 #include "parallel_for.hpp"
 
@@ -8,7 +8,7 @@
 #include <limits>
 #include <stdexcept>
 
-namespace upwash::sim {
+namespace upwash::study {
 namespace {
 
 /// SplitMix64: a well-mixed 64-bit value from a counter; the stream of run i depends on (seed, i) only.
@@ -34,14 +34,14 @@ class UniformStream {
 };
 
 /// Watches every tick's true position of each follower against its envelope, and keeps the paths.
-class EnvelopeMonitor final : public RunObserver {
+class EnvelopeMonitor final : public sim::RunObserver {
  public:
   EnvelopeMonitor(const config::Scenario& sc, int path_every_ticks, double tolerance_m)
       : scenario_(sc), every_(path_every_ticks), tolerance_m_(tolerance_m), span_m_(sc.leader.aircraft.span_m),
         followers_(sc.followers.size()) {
     for (std::size_t i = 0; i < sc.followers.size(); ++i) followers_[i].id = sc.followers[i].id;
   }
-  void on_sample(const SampleRecord& r) override {
+  void on_sample(const sim::SampleRecord& r) override {
     std::size_t i = 0;
     while (i < followers_.size() && followers_[i].id != r.id) ++i;
     if (i == followers_.size()) return;
@@ -132,7 +132,7 @@ MonteCarloResult run_monte_carlo(const config::Scenario& scenario, const MonteCa
   // The context only depends on the followers' x, side, aircraft and envelope, which the random
   // starts keep: build it once for every run.
   const StudyContext context(scenario, settings.source, settings.table_step_b);
-  const RunOptions options = context.run_options();
+  const sim::RunOptions options = context.run_options();
 
   MonteCarloResult result;
   result.optima = context.optima();
@@ -147,15 +147,15 @@ MonteCarloResult run_monte_carlo(const config::Scenario& scenario, const MonteCa
         for (std::size_t k = 0; k < sc.followers.size(); ++k) sc.followers[k].start_m = starts[k];
         sc.seed = splitmix64(settings.seed ^ splitmix64(static_cast<std::uint64_t>(index)));
         EnvelopeMonitor monitor(sc, settings.path_every_ticks, settings.envelope_tolerance_m);
-        RunOptions run_options = options;
+        sim::RunOptions run_options = options;
         run_options.observer = &monitor;
-        const RunResult run = run_scenario(sc, run_options);
+        const sim::RunResult run = sim::run_scenario(sc, run_options);
         MonteCarloRun& out = result.runs[i];
         out.index = index;
         out.followers = std::move(monitor.followers());
         for (std::size_t k = 0; k < run.followers.size(); ++k) {
           MonteCarloFollower& f = out.followers[k];
-          const FollowerResult& r = run.followers[k];
+          const sim::FollowerResult& r = run.followers[k];
           f.start_b = Eigen::Vector2d(starts[k].y(), starts[k].z()) / b;
           f.converged = r.metrics.converged;
           f.t_converge_s = r.metrics.t_converge_s;
@@ -172,4 +172,4 @@ MonteCarloResult run_monte_carlo(const config::Scenario& scenario, const MonteCa
   return result;
 }
 
-}  // namespace upwash::sim
+}  // namespace upwash::study

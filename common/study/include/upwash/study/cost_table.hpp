@@ -8,7 +8,7 @@
 
 #include <vector>
 
-namespace upwash::sim {
+namespace upwash::study {
 
 /// The region and resolution of a table.
 struct CostTableSpec {
@@ -36,4 +36,4 @@ class CostTable {
   std::vector<Node> nodes_;
 };
 
-}  // namespace upwash::sim
+}  // namespace upwash::study

@@ -1,4 +1,4 @@
-#include "upwash/sim/cost_table.hpp"
+#include "upwash/study/cost_table.hpp"
 
 #include <gtest/gtest.h>
 
@@ -10,8 +10,8 @@ TEST(CostTable, MatchesTheModelBetweenNodes) {
   const aero::WakeModel model;
   const aero::AircraftParams a;
   const double b = a.span_m;
-  sim::CostTableSpec spec{-3 * b, 0.25 * b, 3.0 * b, -0.5 * b, 1.0 * b, 0.02 * b};
-  const sim::CostTable table(model, a, a, spec);
+  study::CostTableSpec spec{-3 * b, 0.25 * b, 3.0 * b, -0.5 * b, 1.0 * b, 0.02 * b};
+  const study::CostTable table(model, a, a, spec);
   std::mt19937_64 rng(3);
   std::uniform_real_distribution<double> uy(spec.y_min_m, spec.y_max_m), uz(spec.z_min_m, spec.z_max_m);
   const double scale = a.own_induced_drag();
@@ -29,8 +29,8 @@ TEST(CostTable, ReproducesNodesExactly) {
   const aero::WakeModel model;
   const aero::AircraftParams a;
   const double b = a.span_m;
-  sim::CostTableSpec spec{-3 * b, 0.5 * b, 1.5 * b, 0.0, 0.5 * b, 0.05 * b};
-  const sim::CostTable table(model, a, a, spec);
+  study::CostTableSpec spec{-3 * b, 0.5 * b, 1.5 * b, 0.0, 0.5 * b, 0.05 * b};
+  const study::CostTable table(model, a, a, spec);
   const double y = 0.5 * b + 7 * 0.05 * b, z = 3 * 0.05 * b;
   EXPECT_NEAR(table.delta_cd(y, z), model.follower_coefficients(a, a, {spec.x_m, y, z}).delta_cd, 1e-15);
 }

@@ -1,8 +1,8 @@
 // The studies run on cost tables instead of the wake model: check, at the study's own table
 // spacing, that this changes neither the costs nor the closed loop's figures. Slow under the
 // sanitizers (full-resolution tables and full-model runs): ctest label `slow`.
-#include "upwash/sim/ekf_tuning.hpp"
-#include "upwash/sim/montecarlo.hpp"
+#include "upwash/study/ekf_tuning.hpp"
+#include "upwash/study/montecarlo.hpp"
 
 #include <gtest/gtest.h>
 
@@ -14,7 +14,7 @@ TEST(StudyCostModel, TableMatchesTheWakeModelOnBothSides) {
   right.start_m.y() = -right.start_m.y();
   right.envelope = config::default_envelope(right.start_m, sc.leader.aircraft.span_m);
   sc.followers.push_back(right);
-  const sim::StudyContext table(sc, sim::CostSource::Table), wake(sc, sim::CostSource::WakeModel);
+  const study::StudyContext table(sc, study::CostSource::Table), wake(sc, study::CostSource::WakeModel);
   const double b = sc.leader.aircraft.span_m, scale = sc.followers[0].aircraft.own_induced_drag();
   double worst = 0.0;
   for (double y : {0.3, 0.8, 0.9958, 1.2, 2.4, 3.9})
@@ -33,11 +33,11 @@ TEST(StudyCostModel, TunedFiguresOnTheTableMatchTheWakeModel) {
   // sensitivity, not the table's: scaling the model's cost by (1 + 1e-9) already moves J by
   // 1-2 %; measured table-vs-model differences at 0.02 b: J <= 0.9 %, t_converge <= 0.13 s.
   const config::Scenario sc = config::paper_single_scenario();
-  const sim::TuningProblem table(sc, sim::CostSource::Table), wake(sc, sim::CostSource::WakeModel);
+  const study::TuningProblem table(sc, study::CostSource::Table), wake(sc, study::CostSource::WakeModel);
   const esc::NewtonRaphsonParams nr;
-  for (const sim::NoiseCovariances& c : {sim::NoiseCovariances{nr.q_diag, nr.r_diag},
-                                         sim::NoiseCovariances{nr.q_diag * 3e-3, {3e-19}}}) {
-    const sim::TuningEvaluation t = table.evaluate(c), w = wake.evaluate(c);
+  for (const study::NoiseCovariances& c : {study::NoiseCovariances{nr.q_diag, nr.r_diag},
+                                         study::NoiseCovariances{nr.q_diag * 3e-3, {3e-19}}}) {
+    const study::TuningEvaluation t = table.evaluate(c), w = wake.evaluate(c);
     EXPECT_NEAR(t.j_sum / w.j_sum, 1.0, 0.05);
     ASSERT_EQ(t.starts.size(), 2u);
     for (std::size_t i = 0; i < 2; ++i) {

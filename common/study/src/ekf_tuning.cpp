@@ -1,4 +1,4 @@
-#include "upwash/sim/ekf_tuning.hpp"
+#include "upwash/study/ekf_tuning.hpp"
 
 #include "parallel_for.hpp"
 
@@ -7,7 +7,7 @@
 #include <cmath>
 #include <stdexcept>
 
-namespace upwash::sim {
+namespace upwash::study {
 
 TuningSpace TuningSpace::centred_on(const esc::NewtonRaphsonParams& nr) {
   TuningSpace space;
@@ -93,7 +93,7 @@ TuningProblem::TuningProblem(const config::Scenario& base, CostSource source, Tu
   context_ = std::make_shared<const StudyContext>(scenario_, source, settings_.table_step_b);
   const double p0 = tuned.nr.p0;
   penalty_ = settings_.non_convergence_penalty >= 0.0 ? settings_.non_convergence_penalty
-                                                      : kEq30Weights.sum() * p0 * scenario_.duration_s;
+                                                      : sim::kEq30Weights.sum() * p0 * scenario_.duration_s;
 }
 
 config::Scenario TuningProblem::scenario_with(const NoiseCovariances& covariances) const {
@@ -103,11 +103,11 @@ config::Scenario TuningProblem::scenario_with(const NoiseCovariances& covariance
 }
 
 TuningEvaluation TuningProblem::evaluate(const NoiseCovariances& covariances) const {
-  const RunResult run = run_scenario(scenario_with(covariances), context_->run_options());
+  const sim::RunResult run = sim::run_scenario(scenario_with(covariances), context_->run_options());
   TuningEvaluation e;
   const double b = scenario_.leader.aircraft.span_m;
   for (std::size_t i = 0; i < run.followers.size(); ++i) {
-    const FollowerResult& f = run.followers[i];
+    const sim::FollowerResult& f = run.followers[i];
     StartOutcome s;
     s.start_b = Eigen::Vector2d(std::abs(scenario_.followers[i].start_m.y()), scenario_.followers[i].start_m.z()) / b;
     s.j = f.fitness_j;
@@ -209,4 +209,4 @@ Sensitivity sensitivity(const TuningProblem& problem, const optim::Point& x, dou
   return s;
 }
 
-}  // namespace upwash::sim
+}  // namespace upwash::study

@@ -1,4 +1,4 @@
-#include "upwash/sim/noise_covariances.hpp"
+#include "upwash/study/noise_covariances.hpp"
 
 #include <gtest/gtest.h>
 
@@ -11,9 +11,9 @@ using namespace upwash;
 
 namespace {
 
-sim::NoiseCovariances awkward_values() {
+study::NoiseCovariances awkward_values() {
   // Values that a short decimal would not reproduce: the file must round-trip them exactly.
-  sim::NoiseCovariances c;
+  study::NoiseCovariances c;
   c.q_diag = Eigen::Vector4d(1.0 / 3.0 * 1e-9, 2.718281828459045e-11, 1e-13 * std::sqrt(2.0), 7.77e-14);
   for (int n = 1; n <= 10; ++n) c.r_diag.push_back(1e-17 * (1.0 + n / 7.0));
   return c;
@@ -25,8 +25,8 @@ std::string temp_path(const std::string& name) {
 
 std::string error_of(const std::string& text) {
   try {
-    (void)sim::parse_tuned_yaml(text, "t.yaml");
-  } catch (const sim::TunedFileError& e) {
+    (void)study::parse_tuned_yaml(text, "t.yaml");
+  } catch (const study::TunedFileError& e) {
     return e.what();
   }
   return "";
@@ -35,10 +35,10 @@ std::string error_of(const std::string& text) {
 }  // namespace
 
 TEST(TunedFile, RoundTripsExactlyThroughAFile) {
-  const sim::NoiseCovariances c = awkward_values();
+  const study::NoiseCovariances c = awkward_values();
   const std::string path = temp_path("tuned.yaml");
-  sim::save_tuned_file(path, c, "line one\nline two");
-  EXPECT_EQ(sim::load_tuned_file(path), c);
+  study::save_tuned_file(path, c, "line one\nline two");
+  EXPECT_EQ(study::load_tuned_file(path), c);
   std::ifstream in(path);
   std::string first;
   std::getline(in, first);
@@ -48,8 +48,8 @@ TEST(TunedFile, RoundTripsExactlyThroughAFile) {
 
 TEST(TunedFile, PastesUnderAFollowersNrKey) {
   // The file's text, indented under `nr:`, is a valid scenario that carries the same Q and R.
-  const sim::NoiseCovariances c = awkward_values();
-  std::istringstream lines(sim::to_tuned_yaml(c, "provenance"));
+  const study::NoiseCovariances c = awkward_values();
+  std::istringstream lines(study::to_tuned_yaml(c, "provenance"));
   std::string yaml = "name: pasted\nfollowers:\n  - start: [-3b, 2.4b, 0.6b]\n    nr:\n";
   for (std::string line; std::getline(lines, line);) yaml += "      " + line + "\n";
   const config::Scenario sc = config::parse_scenario(yaml, "pasted.yaml");
@@ -68,8 +68,8 @@ TEST(TunedFile, AppliedToAScenarioSurvivesItsResolvedYaml) {
   classic.start_m.y() = -classic.start_m.y();
   classic.envelope = config::default_envelope(classic.start_m, sc.leader.aircraft.span_m);
   sc.followers.push_back(classic);
-  const sim::NoiseCovariances c = awkward_values();
-  EXPECT_EQ(sim::apply_to_newton_raphson_followers(sc, c), 1);
+  const study::NoiseCovariances c = awkward_values();
+  EXPECT_EQ(study::apply_to_newton_raphson_followers(sc, c), 1);
   const config::Scenario back = config::parse_scenario(config::to_yaml(sc), "resolved.yaml");
   for (int i = 0; i < 4; ++i) EXPECT_NEAR(back.followers[0].nr.q_diag[i] / c.q_diag[i], 1.0, 1e-9);
   ASSERT_EQ(back.followers[0].nr.r_diag.size(), 10u);
@@ -79,11 +79,11 @@ TEST(TunedFile, AppliedToAScenarioSurvivesItsResolvedYaml) {
 
 TEST(TunedFile, RSizeMustFitTheDifferences) {
   config::Scenario sc = config::paper_single_scenario();
-  sim::NoiseCovariances c = awkward_values();
+  study::NoiseCovariances c = awkward_values();
   c.r_diag.resize(3);
-  EXPECT_THROW(sim::apply_to_newton_raphson_followers(sc, c), std::invalid_argument);
+  EXPECT_THROW(study::apply_to_newton_raphson_followers(sc, c), std::invalid_argument);
   c.r_diag.resize(1);
-  EXPECT_EQ(sim::apply_to_newton_raphson_followers(sc, c), 1);
+  EXPECT_EQ(study::apply_to_newton_raphson_followers(sc, c), 1);
 }
 
 TEST(TunedFile, BadFilesAreRefusedWithFileAndKey) {
@@ -94,5 +94,5 @@ TEST(TunedFile, BadFilesAreRefusedWithFileAndKey) {
   EXPECT_EQ(error_of("q_diag: [1, 2, -3, 4]\nr_diag: [1]\n"), "t.yaml: q_diag[2]: must be finite and > 0, got '-3'");
   EXPECT_EQ(error_of("q_diag: [1, 2, 3, 4]\nr_diag: [1, oops]\n"), "t.yaml: r_diag[1]: expected a number");
   EXPECT_EQ(error_of("- 1\n- 2\n"), "t.yaml: (top level): expected a mapping with q_diag and r_diag");
-  EXPECT_THROW((void)sim::load_tuned_file(temp_path("does_not_exist.yaml")), sim::TunedFileError);
+  EXPECT_THROW((void)study::load_tuned_file(temp_path("does_not_exist.yaml")), study::TunedFileError);
 }

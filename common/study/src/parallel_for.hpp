@@ -11,7 +11,7 @@
 #include <thread>
 #include <vector>
 
-namespace upwash::sim::detail {
+namespace upwash::study::detail {
 
 /// Number of workers for `threads` (<= 0: all hardware threads), never more than `jobs`.
 inline int worker_count(int threads, std::size_t jobs) {
@@ -50,4 +50,4 @@ inline void parallel_for(std::size_t count, int threads, const std::function<voi
     if (e) std::rethrow_exception(e);
 }
 
-}  // namespace upwash::sim::detail
+}  // namespace upwash::study::detail

@@ -1,4 +1,4 @@
-#include "upwash/sim/montecarlo.hpp"
+#include "upwash/study/montecarlo.hpp"
 
 #include <gtest/gtest.h>
 
@@ -11,8 +11,8 @@ const double kSpan = 9.144;
 /// The paper's three-UAV formation as deploy/scenarios/paper-3uav.yaml says it.
 config::Scenario paper_3uav() { return config::load_scenario(std::string(UPWASH_SCENARIO_DIR) + "/paper-3uav.yaml"); }
 
-sim::MonteCarloSettings quick_settings(int runs) {
-  sim::MonteCarloSettings s;
+study::MonteCarloSettings quick_settings(int runs) {
+  study::MonteCarloSettings s;
   s.runs = runs;
   s.seed = 9;
   s.table_step_b = 0.1;  // coarse: these tests check the bookkeeping, not the aerodynamics
@@ -24,10 +24,10 @@ sim::MonteCarloSettings quick_settings(int runs) {
 TEST(MonteCarlo, StartsAreDrawnInTheRegionOnEachFollowersSide) {
   const config::Scenario sc = paper_3uav();
   ASSERT_EQ(sc.followers.size(), 2u);
-  const sim::StartRegion region;
+  const study::StartRegion region;
   std::vector<Eigen::Vector3d> previous;
   for (int i = 0; i < 50; ++i) {
-    const std::vector<Eigen::Vector3d> starts = sim::monte_carlo_starts(sc, region, 4, i);
+    const std::vector<Eigen::Vector3d> starts = study::monte_carlo_starts(sc, region, 4, i);
     ASSERT_EQ(starts.size(), 2u);
     for (std::size_t k = 0; k < 2; ++k) {
       const Eigen::Vector3d& p = starts[k];
@@ -37,10 +37,10 @@ TEST(MonteCarlo, StartsAreDrawnInTheRegionOnEachFollowersSide) {
       EXPECT_LE(std::abs(p.y()), region.y_abs_max_b * kSpan);
       EXPECT_GE(p.z(), region.z_min_b * kSpan);
       EXPECT_LE(p.z(), region.z_max_b * kSpan);
-      EXPECT_EQ(sim::envelope_excess_m(sc.followers[k].envelope, p), 0.0) << "the default region is inside the envelope";
+      EXPECT_EQ(study::envelope_excess_m(sc.followers[k].envelope, p), 0.0) << "the default region is inside the envelope";
     }
-    EXPECT_EQ(starts, sim::monte_carlo_starts(sc, region, 4, i)) << "run i's starts depend on (seed, i) only";
-    EXPECT_NE(starts, sim::monte_carlo_starts(sc, region, 5, i));
+    EXPECT_EQ(starts, study::monte_carlo_starts(sc, region, 4, i)) << "run i's starts depend on (seed, i) only";
+    EXPECT_NE(starts, study::monte_carlo_starts(sc, region, 5, i));
     if (!previous.empty()) {
       EXPECT_NE(starts, previous);
     }
@@ -55,11 +55,11 @@ TEST(MonteCarlo, EnvelopeExcessMeasuresBoxAndSeparation) {
   e.z_min_m = -5.0;
   e.z_max_m = 10.0;
   e.min_separation_m = 9.0;
-  EXPECT_EQ(sim::envelope_excess_m(e, {-27.0, 9.0, 2.0}), 0.0);
-  EXPECT_NEAR(sim::envelope_excess_m(e, {-27.0, 1.5, 2.0}), 0.5, 1e-12);   // left of the box
-  EXPECT_NEAR(sim::envelope_excess_m(e, {-27.0, 9.0, 12.0}), 2.0, 1e-12);  // above it
-  EXPECT_NEAR(sim::envelope_excess_m(e, {-4.0, 3.0, 0.0}), 4.0, 1e-12);    // 5 m from the leader, 9 m required
-  EXPECT_TRUE(std::isinf(sim::envelope_excess_m(e, {-27.0, std::nan(""), 0.0})));
+  EXPECT_EQ(study::envelope_excess_m(e, {-27.0, 9.0, 2.0}), 0.0);
+  EXPECT_NEAR(study::envelope_excess_m(e, {-27.0, 1.5, 2.0}), 0.5, 1e-12);   // left of the box
+  EXPECT_NEAR(study::envelope_excess_m(e, {-27.0, 9.0, 12.0}), 2.0, 1e-12);  // above it
+  EXPECT_NEAR(study::envelope_excess_m(e, {-4.0, 3.0, 0.0}), 4.0, 1e-12);    // 5 m from the leader, 9 m required
+  EXPECT_TRUE(std::isinf(study::envelope_excess_m(e, {-27.0, std::nan(""), 0.0})));
 }
 
 TEST(MonteCarlo, APlantedEnvelopeViolationIsCounted) {
@@ -71,11 +71,11 @@ TEST(MonteCarlo, APlantedEnvelopeViolationIsCounted) {
     if (f.start_m.y() > 0) f.envelope.y_max_m = 1.2 * kSpan;
     else f.envelope.y_min_m = -1.2 * kSpan;
   }
-  const sim::MonteCarloResult r = sim::run_monte_carlo(sc, quick_settings(3));
+  const study::MonteCarloResult r = study::run_monte_carlo(sc, quick_settings(3));
   EXPECT_EQ(r.summary.runs, 3);
   EXPECT_EQ(r.summary.envelope_violations, 3);
-  for (const sim::MonteCarloRun& run : r.runs)
-    for (const sim::MonteCarloFollower& f : run.followers) {
+  for (const study::MonteCarloRun& run : r.runs)
+    for (const study::MonteCarloFollower& f : run.followers) {
       EXPECT_GE(f.envelope_violation_ticks, 1u);
       EXPECT_GT(f.worst_violation_m, 0.25 * kSpan);
     }
@@ -83,9 +83,9 @@ TEST(MonteCarlo, APlantedEnvelopeViolationIsCounted) {
 
 TEST(MonteCarlo, ThePaperFormationConvergesInsideItsEnvelope) {
   const config::Scenario sc = paper_3uav();
-  sim::MonteCarloSettings s = quick_settings(3);
+  study::MonteCarloSettings s = quick_settings(3);
   s.path_every_ticks = 1000;
-  const sim::MonteCarloResult r = sim::run_monte_carlo(sc, s);
+  const study::MonteCarloResult r = study::run_monte_carlo(sc, s);
   EXPECT_EQ(r.summary.envelope_violations, 0);
   EXPECT_EQ(r.summary.converged, 3);
   EXPECT_EQ(r.summary.follower_runs, 6);
@@ -94,8 +94,8 @@ TEST(MonteCarlo, ThePaperFormationConvergesInsideItsEnvelope) {
   EXPECT_LT(r.summary.final_error_b.max, sc.converge_radius_b);
   ASSERT_EQ(r.optima.size(), 2u);
   EXPECT_NEAR(r.optima[0].y_m, -r.optima[1].y_m, 1e-6 * kSpan) << "mirror-symmetric optima";
-  for (const sim::MonteCarloRun& run : r.runs)
-    for (const sim::MonteCarloFollower& f : run.followers) {
+  for (const study::MonteCarloRun& run : r.runs)
+    for (const study::MonteCarloFollower& f : run.followers) {
       EXPECT_EQ(f.path_b.size(), 20u);  // every 1000 ticks of 20 000
       EXPECT_NEAR(f.path_b.front().x(), f.start_b.x(), 1e-12);
     }
@@ -104,9 +104,9 @@ TEST(MonteCarlo, ThePaperFormationConvergesInsideItsEnvelope) {
 TEST(MonteCarlo, SameSeedSameResultWhateverTheThreadCount) {
   config::Scenario sc = paper_3uav();
   sc.duration_s = 2.0;
-  sim::MonteCarloSettings s = quick_settings(5);
+  study::MonteCarloSettings s = quick_settings(5);
   s.threads = 1;
-  const sim::MonteCarloResult one = sim::run_monte_carlo(sc, s);
+  const study::MonteCarloResult one = study::run_monte_carlo(sc, s);
   s.threads = 3;
   int progress_calls = 0;
   s.progress = [&](int done, int total) {
@@ -114,7 +114,7 @@ TEST(MonteCarlo, SameSeedSameResultWhateverTheThreadCount) {
     EXPECT_GE(done, 1);
     ++progress_calls;
   };
-  const sim::MonteCarloResult three = sim::run_monte_carlo(sc, s);
+  const study::MonteCarloResult three = study::run_monte_carlo(sc, s);
   EXPECT_EQ(progress_calls, 5);
   ASSERT_EQ(one.runs.size(), three.runs.size());
   for (std::size_t i = 0; i < one.runs.size(); ++i)
@@ -128,6 +128,6 @@ TEST(MonteCarlo, RefusesATableWhenOneFollowerFliesInAnothersWake) {
   config::Scenario sc = paper_3uav();
   sc.followers[1].start_m.x() = -6.0 * kSpan;
   sc.followers[1].envelope.x_m = -6.0 * kSpan;
-  EXPECT_THROW(sim::run_monte_carlo(sc, quick_settings(1)), std::invalid_argument);
-  EXPECT_THROW(sim::run_monte_carlo(sc, quick_settings(0)), std::invalid_argument);
+  EXPECT_THROW(study::run_monte_carlo(sc, quick_settings(1)), std::invalid_argument);
+  EXPECT_THROW(study::run_monte_carlo(sc, quick_settings(0)), std::invalid_argument);
 }

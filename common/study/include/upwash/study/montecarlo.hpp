@@ -17,8 +17,8 @@
 #pragma once
 
 #include "upwash/config/scenario.hpp"
-#include "upwash/sim/study_context.hpp"
-#include "upwash/sim/study_statistics.hpp"
+#include "upwash/study/study_context.hpp"
+#include "upwash/study/study_statistics.hpp"
 
 #include <Eigen/Core>
 #include <cstdint>
@@ -26,7 +26,7 @@
 #include <string>
 #include <vector>
 
-namespace upwash::sim {
+namespace upwash::study {
 
 /// Where the followers' random starts are drawn from [spans].
 struct StartRegion {
@@ -92,7 +92,7 @@ struct MonteCarloSummary {
 /// A whole study.
 struct MonteCarloResult {
   std::vector<MonteCarloRun> runs;
-  std::vector<Optimum> optima;  ///< per follower
+  std::vector<sim::Optimum> optima;  ///< per follower
   MonteCarloSummary summary;
   double wall_s = 0.0;
 };
@@ -112,4 +112,4 @@ MonteCarloResult run_monte_carlo(const config::Scenario& scenario, const MonteCa
 /// The summary of a list of runs.
 MonteCarloSummary summarise(const std::vector<MonteCarloRun>& runs);
 
-}  // namespace upwash::sim
+}  // namespace upwash::study

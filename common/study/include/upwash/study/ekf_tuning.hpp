@@ -27,9 +27,9 @@
 #include "upwash/config/scenario.hpp"
 #include "upwash/optim/optimiser.hpp"
 #include "upwash/sim/run_tally.hpp"  // kEq30Weights
-#include "upwash/sim/noise_covariances.hpp"
-#include "upwash/sim/study_context.hpp"
-#include "upwash/sim/study_statistics.hpp"
+#include "upwash/study/noise_covariances.hpp"
+#include "upwash/study/study_context.hpp"
+#include "upwash/study/study_statistics.hpp"
 
 #include <Eigen/Core>
 #include <cstdint>
@@ -38,7 +38,7 @@
 #include <string>
 #include <vector>
 
-namespace upwash::sim {
+namespace upwash::study {
 
 /// The box the optimisers search, in log10 of each diagonal entry of Q and R.
 struct TuningSpace {
@@ -173,4 +173,4 @@ struct Sensitivity {
 };
 Sensitivity sensitivity(const TuningProblem& problem, const optim::Point& x, double step, int threads = 0);
 
-}  // namespace upwash::sim
+}  // namespace upwash::study
