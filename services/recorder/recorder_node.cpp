@@ -299,8 +299,13 @@ class RecorderNode {
     std::vector<sim::AircraftRecord> aircraft;
     for (const auto& info : infos_held_)
       if (info)
-        aircraft.push_back({info->id, info->role == dds::AircraftRole::leader, info->leader_id, info->span_m,
-                            info->area_m2, info->speed_mps, info->alpha_rad, info->lift_coefficient, info->oswald});
+        aircraft.push_back({info->id, info->role == dds::AircraftRole::leader, info->leader_id,
+                            {.speed_mps = info->speed_mps,
+                             .alpha_rad = info->alpha_rad,
+                             .lift_coefficient = info->lift_coefficient,
+                             .span_m = info->span_m,
+                             .area_m2 = info->area_m2,
+                             .oswald = info->oswald}});
     sim::write_aircraft(dir_, aircraft);
     // The launcher adds the process list (docs/PROTOCOL.md step 8).
     sim::write_summary(dir_, std::string(dds::vendor_name()), {}, sc_, tally_.finish(ticks_total_));

@@ -84,10 +84,12 @@ void RunFolderWriter::close() {
 
 void write_aircraft(const std::filesystem::path& dir, const std::vector<AircraftRecord>& aircraft) {
   CsvFile file(dir / "aircraft.csv", "id,role,leader_id,span_m,area_m2,speed_mps,alpha_rad,lift_coefficient,oswald");
-  for (const AircraftRecord& a : aircraft)
+  for (const AircraftRecord& a : aircraft) {
+    const aero::AircraftParams& p = a.aircraft;
     std::fprintf(file.handle, "%s,%s,%s,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n", a.id.c_str(),
-                 a.leader ? "leader" : "follower", a.leader_id.c_str(), a.span_m, a.area_m2, a.speed_mps, a.alpha_rad,
-                 a.lift_coefficient, a.oswald);
+                 a.leader ? "leader" : "follower", a.leader_id.c_str(), p.span_m, p.area_m2, p.speed_mps, p.alpha_rad,
+                 p.lift_coefficient, p.oswald);
+  }
 }
 
 void write_summary(const std::filesystem::path& dir, const std::string& vendor, const std::vector<ProcessRecord>& processes,

@@ -65,8 +65,12 @@ TEST(RunFolder, DistributedRunsAlsoKeepRepliesAndAircraft) {
     sim::RunFolderWriter writer(dir, sc, sim::RunKind::Distributed);
     writer.on_reply({7, "follower1", 8, -0.25, 0.1, 0, 1});
     writer.close();
-    sim::write_aircraft(dir, {{"leader", true, "", 9.144, 27.8709, 152, 0.1, 0.2, 0.95},
-                              {"follower1", false, "leader", 1, 2, 3, 4, 5, 6}});
+    aero::AircraftParams leader;
+    leader.alpha_rad = 0.1;
+    leader.lift_coefficient = 0.2;
+    const aero::AircraftParams follower{
+        .speed_mps = 3, .alpha_rad = 4, .lift_coefficient = 5, .span_m = 1, .area_m2 = 2, .oswald = 6};
+    sim::write_aircraft(dir, {{"leader", true, "", leader}, {"follower1", false, "leader", follower}});
   }
   auto text = [&](const char* name) {
     std::ifstream in(dir / name);

@@ -2,6 +2,7 @@
 // (the recorder turns topic samples into these), so the two can be compared file to file.
 #pragma once
 
+#include "upwash/aero/wake_model.hpp"
 #include "upwash/esc/extremum_seeker.hpp"
 
 #include <Eigen/Core>
@@ -60,12 +61,7 @@ struct AircraftRecord {
   std::string id;
   bool leader = false;
   std::string leader_id;  ///< aircraft flown behind; empty for the lead aircraft
-  double span_m = 0.0;
-  double area_m2 = 0.0;
-  double speed_mps = 0.0;
-  double alpha_rad = 0.0;
-  double lift_coefficient = 0.0;
-  double oswald = 0.0;
+  aero::AircraftParams aircraft;
 };
 
 /// Receives a run's records as they are made.
