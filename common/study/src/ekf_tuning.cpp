@@ -1,6 +1,7 @@
 #include "upwash/study/ekf_tuning.hpp"
 
 #include "parallel_for.hpp"
+#include "upwash/sim/run_tally.hpp"
 
 #include <algorithm>
 #include <chrono>

@@ -3,8 +3,8 @@
 #pragma once
 
 #include "upwash/config/scenario.hpp"
-#include "upwash/sim/run_tally.hpp"
 #include "upwash/sim/records.hpp"
+#include "upwash/sim/run_tally.hpp"
 
 #include <cstdio>
 #include <filesystem>

@@ -13,7 +13,7 @@
 // The optimiser sees log10 exponents: the paper's ranges span decades, and a uniform search over
 // [1e-4, 10] would practically never try a value below 1e-1.
 //
-// Fitness. J of eq (30), weights (100, 100, 1, 1), summed over the starts of section 5.2
+// Fitness. J of eq. (30) with sim::kEq30Weights (run_tally.hpp), summed over the starts of section 5.2
 // ((2.4b, 0.6b) and (2.6b, 0.7b)), both flown in one closed-loop run as two independent followers.
 // J only measures the filter's own covariance P: it is smaller the smaller Q is (P grows by Q each
 // tick) whatever the aircraft does, so a filter that stops learning and leaves the follower far
@@ -26,7 +26,6 @@
 
 #include "upwash/config/scenario.hpp"
 #include "upwash/optim/optimiser.hpp"
-#include "upwash/sim/run_tally.hpp"  // kEq30Weights
 #include "upwash/study/noise_covariances.hpp"
 #include "upwash/study/study_context.hpp"
 #include "upwash/study/study_statistics.hpp"
