@@ -2,6 +2,7 @@
 // (the recorder turns topic samples into these), so the two can be compared file to file.
 #pragma once
 
+#include "upwash/aero/wake_model.hpp"
 #include "upwash/esc/extremum_seeker.hpp"
 
 #include <Eigen/Core>
@@ -42,6 +43,25 @@ struct EscStateRecord {
   std::uint64_t tick = 0;
   std::string id;
   esc::Estimate estimate;
+};
+
+/// A drag reply as a distributed run's recorder took it (the in-process run has no replies).
+struct ReplyRecord {
+  std::uint64_t tick = 0;
+  std::string follower_id;
+  std::uint64_t request_id = 0;
+  double delta_cl = 0.0;
+  double delta_cd = 0.0;
+  int status = 0;  ///< the reply's drag status (0: ok)
+  int shard = 0;   ///< the wake-field shard that answered
+};
+
+/// An aircraft of a distributed run as it announced itself.
+struct AircraftRecord {
+  std::string id;
+  bool leader = false;
+  std::string leader_id;  ///< aircraft flown behind; empty for the lead aircraft
+  aero::AircraftParams aircraft;
 };
 
 /// Receives a run's records as they are made.

@@ -13,7 +13,7 @@
 // The optimiser sees log10 exponents: the paper's ranges span decades, and a uniform search over
 // [1e-4, 10] would practically never try a value below 1e-1.
 //
-// Fitness. J of eq (30), weights (100, 100, 1, 1), summed over the starts of section 5.2
+// Fitness. J of eq. (30) with sim::kEq30Weights (run_tally.hpp), summed over the starts of section 5.2
 // ((2.4b, 0.6b) and (2.6b, 0.7b)), both flown in one closed-loop run as two independent followers.
 // J only measures the filter's own covariance P: it is smaller the smaller Q is (P grows by Q each
 // tick) whatever the aircraft does, so a filter that stops learning and leaves the follower far
@@ -26,10 +26,9 @@
 
 #include "upwash/config/scenario.hpp"
 #include "upwash/optim/optimiser.hpp"
-#include "upwash/sim/formation_sim.hpp"  // kEq30Weights
-#include "upwash/sim/noise_covariances.hpp"
-#include "upwash/sim/study_context.hpp"
-#include "upwash/sim/study_statistics.hpp"
+#include "upwash/study/noise_covariances.hpp"
+#include "upwash/study/study_context.hpp"
+#include "upwash/study/study_statistics.hpp"
 
 #include <Eigen/Core>
 #include <cstdint>
@@ -38,7 +37,7 @@
 #include <string>
 #include <vector>
 
-namespace upwash::sim {
+namespace upwash::study {
 
 /// The box the optimisers search, in log10 of each diagonal entry of Q and R.
 struct TuningSpace {
@@ -173,4 +172,4 @@ struct Sensitivity {
 };
 Sensitivity sensitivity(const TuningProblem& problem, const optim::Point& x, double step, int threads = 0);
 
-}  // namespace upwash::sim
+}  // namespace upwash::study
