@@ -1,4 +1,5 @@
 # Libraries, no main(). Order follows dependencies.
+add_subdirectory(params)
 add_subdirectory(aero)
 add_subdirectory(esc)
 add_subdirectory(flight)

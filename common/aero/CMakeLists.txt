@@ -6,6 +6,6 @@ add_library(upwash_aero STATIC
   src/wake_options.cpp)
 add_library(upwash::aero ALIAS upwash_aero)
 target_include_directories(upwash_aero PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(upwash_aero PUBLIC Eigen3::Eigen)
+target_link_libraries(upwash_aero PUBLIC upwash::params Eigen3::Eigen)
 target_compile_features(upwash_aero PUBLIC cxx_std_20)
 upwash_target_defaults(upwash_aero)

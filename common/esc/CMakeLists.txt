@@ -7,9 +7,10 @@ add_library(upwash_esc STATIC
   src/newton_raphson_esc.cpp
   src/classic_ekf_esc.cpp
   src/perturbation_esc.cpp
+  src/controllers.cpp
 )
 add_library(upwash::esc ALIAS upwash_esc)
 target_include_directories(upwash_esc PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                       PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(upwash_esc PUBLIC Eigen3::Eigen)
+target_link_libraries(upwash_esc PUBLIC upwash::params Eigen3::Eigen)
 upwash_target_defaults(upwash_esc)

@@ -22,10 +22,6 @@ struct Options {
   std::string tuned_path;
 };
 
-const std::vector<std::pair<std::string, config::ControllerKind>> kControllers{
-    {"nr", config::ControllerKind::NewtonRaphson},
-    {"classic", config::ControllerKind::Classic},
-    {"perturbation", config::ControllerKind::Perturbation}};
 
 /// Keeps every 10th tick of position, command and estimate, for the figures.
 class SeriesRecorder final : public sim::RunObserver {
@@ -71,13 +67,13 @@ struct RunOut {
   SeriesRecorder series;
 };
 
-RunOut run_one(config::Scenario sc, const Eigen::Vector2d& start_b, config::ControllerKind controller) {
+RunOut run_one(config::Scenario sc, const Eigen::Vector2d& start_b, const std::string& controller) {
   const double b = sc.leader.aircraft.span_m;
   sc.followers.resize(1);
   config::FollowerSpec& f = sc.followers[0];
   f.start_m = Eigen::Vector3d(f.start_m.x(), start_b.x() * b, start_b.y() * b);
   f.envelope = config::default_envelope(f.start_m, b);
-  f.controller = controller;
+  f.controller.choose(controller);
   RunOut out;
   sim::RunOptions options;
   options.observer = &out.series;
@@ -104,8 +100,8 @@ int run(const Options& o) {
   const auto& starts = config::paper_starts_b();
   std::vector<std::future<RunOut>> jobs;
   for (const Eigen::Vector2d& s : starts)
-    for (const auto& [name, kind] : kControllers)
-      jobs.push_back(std::async(std::launch::async, run_one, sc, s, kind));
+    for (const esc::ControllerType& type : esc::controller_types())
+      jobs.push_back(std::async(std::launch::async, run_one, sc, s, type.word));
 
   nlohmann::json out;
   out["scenario"] = sc.name;
@@ -122,7 +118,8 @@ int run(const Options& o) {
     std::snprintf(line, sizeof line, "  %-13s %-9s %9s %17s %11s %12s %11s %9s\n", "controller", "converged",
                   "t_conv[s]", "final (y,z) [b]", "overshoot", "max step[b]", "total var", "saved[%]");
     table += line;
-    for (const auto& [name, kind] : kControllers) {
+    for (const esc::ControllerType& type : esc::controller_types()) {
+      const std::string& name = type.word;
       RunOut r = jobs[job++].get();
       if (!o.out_dir.empty()) {
         std::filesystem::create_directories(o.out_dir);

@@ -17,6 +17,7 @@ void add_compare_command(CLI::App& app, int& exit_code);
 void add_tune_command(CLI::App& app, int& exit_code);
 void add_montecarlo_command(CLI::App& app, int& exit_code);
 void add_figures_command(CLI::App& app, int& exit_code);
+void add_params_command(CLI::App& app, int& exit_code);
 
 /// Renders a figure with the matplotlib script `script` (in the lab's plots folder) and `args`.
 /// Returns false (after one line on stderr) if Python or matplotlib is missing: data files stay.

@@ -1,52 +1,36 @@
 #include "model_options.hpp"
 
-#include "upwash/config/scenario.hpp"
+#include "upwash/params/table.hpp"
 
-#include <cmath>
-#include <numbers>
 #include <stdexcept>
 
 namespace upwash::lab {
+namespace {
+
+/// "key, key=a|b, ..." of a table, for --help.
+template <class T>
+std::string key_list(const params::Table<T>& table) {
+  std::vector<std::string> keys;
+  for (const auto& row : table.rows()) keys.push_back(row.key + (row.unit.empty() && !row.range.empty() ? "=" + row.range : ""));
+  return params::join(keys);
+}
+
+}  // namespace
 
 void ModelSetup::add_option(CLI::App& cmd) {
   cmd.add_option("--set", assignments,
-                 "NAME=VALUE: a wake-model option (core_radius_b, kappa, mu, lift_slope, lift_slope_unit, stations, "
-                 "placement, follower_span_b, strength, signs, axes, quadrature_nodes) or the aircraft's speed_mps, "
-                 "alpha_deg, lift_coefficient, span_m, area_m2, oswald; repeatable");
+                 "NAME=VALUE: a wake-model option (" + key_list(aero::wake_options_table()) + ") or the aircraft's " +
+                     key_list(aero::aircraft_table()) + "; repeatable (`upwash-lab params` lists units and ranges)");
 }
 
 void ModelSetup::apply() {
-  for (const std::string& a : assignments) {
-    const auto eq = a.find('=');
-    if (eq == std::string::npos || eq == 0) throw std::invalid_argument("--set " + a + ": expected NAME=VALUE");
-    const std::string name = a.substr(0, eq), value = a.substr(eq + 1);
-    double* field = nullptr;
-    if (name == "speed_mps") field = &aircraft.speed_mps;
-    if (name == "lift_coefficient") field = &aircraft.lift_coefficient;
-    if (name == "span_m") field = &aircraft.span_m;
-    if (name == "area_m2") field = &aircraft.area_m2;
-    if (name == "oswald") field = &aircraft.oswald;
-    if (field || name == "alpha_deg") {
-      double v = 0.0;
-      try {
-        std::size_t used = 0;
-        v = std::stod(value, &used);
-        if (used != value.size()) throw std::invalid_argument("");
-      } catch (const std::exception&) {
-        throw std::invalid_argument("--set " + name + ": expected a number, got '" + value + "'");
-      }
-      if (!std::isfinite(v)) throw std::invalid_argument("--set " + name + ": must be finite");
-      if (field && !(v > 0.0)) throw std::invalid_argument("--set " + name + ": must be > 0");
-      if (field) *field = v;
-      else aircraft.alpha_rad = v * std::numbers::pi / 180.0;
-      continue;
-    }
-    try {
-      wake.set(name, value);
-    } catch (const std::invalid_argument& e) {
-      throw std::invalid_argument(std::string("--set ") + e.what());
-    }
-  }
+  params::Assignments source(assignments, "--set ");
+  std::vector<std::string> valid = aero::aircraft_table().keys();
+  for (const std::string& key : aero::wake_options_table().keys()) valid.push_back(key);
+  source.set_valid_keys(params::join(valid));
+  aero::aircraft_table().read(aircraft, source);
+  aero::wake_options_table().read(wake, source);
+  source.finish();
 }
 
 }  // namespace upwash::lab

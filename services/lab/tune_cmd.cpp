@@ -4,6 +4,7 @@
 #include "lab.hpp"
 
 #include "upwash/config/scenario.hpp"
+#include "upwash/params/numbers.hpp"
 #include "upwash/sim/ekf_tuning.hpp"
 
 #include <nlohmann/json.hpp>
@@ -44,11 +45,8 @@ Eigen::Vector2d parse_start(const std::string& text) {
   const auto comma = text.find(',');
   try {
     if (comma == std::string::npos) throw std::invalid_argument("");
-    std::size_t used_y = 0, used_z = 0;
-    const std::string ys = text.substr(0, comma), zs = text.substr(comma + 1);
-    const double y = std::stod(ys, &used_y), z = std::stod(zs, &used_z);
-    if (used_y != ys.size() || used_z != zs.size() || !std::isfinite(y) || !std::isfinite(z) || y <= 0.0)
-      throw std::invalid_argument("");
+    const double y = params::parse_double(text.substr(0, comma)), z = params::parse_double(text.substr(comma + 1));
+    if (y <= 0.0) throw std::invalid_argument("");
     return {y, z};
   } catch (const std::exception&) {
     throw std::invalid_argument("--start " + text + ": expected Y,Z in spans with Y > 0 (e.g. 2.4,0.6)");
@@ -237,7 +235,7 @@ int run(const Options& o) {
   }
   const sim::CostSource source = sim::parse_cost_source(o.cost_model);
   if (!(o.q_decades > 0.0) || !(o.r_decades > 0.0)) throw std::invalid_argument("--q-decades and --r-decades must be > 0");
-  sim::TuningSpace space = sim::TuningSpace::centred_on(sc.followers.at(0).nr);
+  sim::TuningSpace space = sim::TuningSpace::centred_on(sc.followers.at(0).controller.params<esc::NewtonRaphsonParams>());
   space.q_half_width_decades = 0.5 * o.q_decades;
   space.r_half_width_decades = 0.5 * o.r_decades;
   const sim::TuningProblem problem(sc, source, space, fitness);

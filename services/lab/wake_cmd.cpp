@@ -2,6 +2,8 @@
 #include "lab.hpp"
 #include "model_options.hpp"
 
+#include "upwash/params/numbers.hpp"
+
 #include <cstdio>
 #include <fstream>
 #include <iostream>
@@ -34,13 +36,10 @@ std::vector<Eigen::Vector3d> read_points(const std::string& path) {
     for (; n < 4 && std::getline(row, cell, ','); ++n) {
       if (n == 3) break;
       try {
-        std::size_t used = 0;
-        p[n] = std::stod(cell, &used);
-        if (used != cell.size()) throw std::invalid_argument("");
-      } catch (const std::exception&) {
+        p[n] = params::parse_double(cell);  // refuses trailing characters and non-finite values
+      } catch (const std::invalid_argument&) {
         throw std::runtime_error(path + ":" + std::to_string(number) + ": '" + cell + "' is not a number");
       }
-      if (!std::isfinite(p[n])) throw std::runtime_error(path + ":" + std::to_string(number) + ": non-finite value");
     }
     if (n != 3) throw std::runtime_error(path + ":" + std::to_string(number) + ": expected 3 values x,y,z");
     points.push_back(p);

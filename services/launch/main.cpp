@@ -1,5 +1,6 @@
 // upwash-launch: run a scenario as separate DDS processes on a domain of its own.
 #include "launcher.hpp"
+#include "upwash/params/numbers.hpp"
 
 #include <CLI/CLI.hpp>
 
@@ -34,7 +35,7 @@ int main(int argc, char** argv) {
     for (const std::string& l : late) {
       auto [name, value] = split(l, "--late");
       try {
-        o.late_s[name] = std::stod(value);
+        o.late_s[name] = upwash::params::parse_double(value);  // strict: "1.5abc" is refused
       } catch (const std::exception&) {
         throw CLI::ValidationError("--late", "'" + value + "' is not a number of seconds");
       }

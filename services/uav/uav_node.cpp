@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "upwash/dds/dds.hpp"
+#include "upwash/params/numbers.hpp"
 #include "upwash/service/checks.hpp"
 #include "upwash/service/names.hpp"
 #include "upwash/service/runtime.hpp"
@@ -437,16 +438,10 @@ Fault parse_fault(const std::string& text) {
   constexpr std::string_view kCrash = "crash-at=";
   if (text.rfind(kCrash, 0) == 0) {
     const std::string number = text.substr(kCrash.size());
-    std::size_t used = 0;
     try {
-      if (!number.empty() && number[0] != '-') {
-        const unsigned long long tick = std::stoull(number, &used);
-        if (used == number.size()) {
-          fault.crash_at_tick = tick;
-          return fault;
-        }
-      }
-    } catch (const std::exception&) {
+      fault.crash_at_tick = params::parse_uint(number);
+      return fault;
+    } catch (const std::invalid_argument&) {
     }
     throw service::UsageError("--fault " + text + ": TICK must be a tick number");
   }

@@ -8,7 +8,7 @@ function(upwash_add_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 
-set(unit_dirs aero esc flight config sim optim)
+set(unit_dirs params aero esc flight config sim optim)
 if(UPWASH_BUILD_DDS)
   list(APPEND unit_dirs dds service)
 endif()

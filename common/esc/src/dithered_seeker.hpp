@@ -39,4 +39,35 @@ class DitheredSeeker : public ExtremumSeeker {
   std::uint64_t skipped_samples_ = 0, dropped_steps_ = 0;
 };
 
+/// A dithered seeker whose centre step reads a DifferenceKalmanFilter (Newton-Raphson, classic):
+/// the filter's reset, estimate and counters, written once.
+template <class Filter>
+class FilteredSeeker : public DitheredSeeker {
+ protected:
+  /// Validates `filter` (std::invalid_argument) after the dither and the envelope.
+  FilteredSeeker(const Dither& dither, const SampleGate& gate, const EnvelopeLimits& env, double dt_s,
+                 const typename Filter::Config& filter)
+      : DitheredSeeker(dither, gate, env, dt_s), filter_(filter) {}
+
+  Filter& filter() { return filter_; }
+  const Filter& filter() const { return filter_; }
+
+  void reset_estimator() override { filter_.reset(); }
+  void fill_estimate(Estimate& e) const override {
+    e.state = Eigen::Vector4d::Zero();
+    e.state.head<Filter::kSize>() = filter_.state();
+    e.covariance = Eigen::Vector4d::Zero();
+    e.covariance.head<Filter::kSize>() = filter_.covariance().diagonal();
+    e.state_size = Filter::kSize;
+  }
+  void add_estimator_counters(SeekerCounters& c) const override {
+    c.skipped_samples += filter_.skipped_samples();
+    c.rejected_rows += filter_.rejected_rows();
+    c.rejected_updates += filter_.rejected_updates();
+  }
+
+ private:
+  Filter filter_;
+};
+
 }  // namespace upwash::esc::detail

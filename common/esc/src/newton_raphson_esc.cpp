@@ -1,7 +1,6 @@
 // Newton-Raphson ESC (paper section 3, eqs 10-15): EKF on s = [g1, g2, H11, H22],
 // centre c_{k+1} = c_k - gamma H^-1 g with a guarded diagonal H.
 #include "dithered_seeker.hpp"
-#include "upwash/esc/difference_kalman_filter.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -25,7 +24,11 @@ namespace upwash::esc {
 //   sign along the path.
 // With these, every test bowl converges at the rate gamma of an exact Newton step. Only the
 // ratios Q/R steer the closed loop; their level also scales P and so the fitness J (eq 30).
-NewtonRaphsonParams::NewtonRaphsonParams() : q_diag(1e-9, 1e-9, 1e-13, 1e-13), r_diag{1e-17} {}
+NewtonRaphsonParams::NewtonRaphsonParams() {
+  filter.s0 = {0.2624e-4, 0.1368e-4, -0.0342e-4, 0.0327e-4};  // the paper's initial state
+  filter.q_diag = {1e-9, 1e-9, 1e-13, 1e-13};
+  filter.r_diag = {1e-17};
+}
 
 Vec2 newton_raphson_step(const Vec2& g, const Vec2& h_diag_per_m2, double gamma, HessianGuard guard,
                          double floor_per_m2) {
@@ -46,10 +49,10 @@ Vec2 newton_raphson_step(const Vec2& g, const Vec2& h_diag_per_m2, double gamma,
 
 namespace {
 
-class NewtonRaphsonEsc final : public detail::DitheredSeeker {
+class NewtonRaphsonEsc final : public detail::FilteredSeeker<NewtonRaphsonFilter> {
  public:
   NewtonRaphsonEsc(const NewtonRaphsonParams& p, const EnvelopeLimits& env, double dt_s)
-      : DitheredSeeker(p.dither, p.gate, env, dt_s), params_(p), filter_(filter_config(p)) {
+      : FilteredSeeker(p.dither, p.gate, env, dt_s, p.filter), params_(p) {
     if (!(p.gamma > 0.0) || !std::isfinite(p.gamma)) throw std::invalid_argument("Newton-Raphson ESC: gamma must be > 0");
     if (!(p.hessian_floor_per_m2 > 0.0) || !std::isfinite(p.hessian_floor_per_m2))
       throw std::invalid_argument("Newton-Raphson ESC: hessian_floor_per_m2 must be > 0");
@@ -57,34 +60,12 @@ class NewtonRaphsonEsc final : public detail::DitheredSeeker {
   std::string name() const override { return "nr"; }
 
  private:
-  static NewtonRaphsonFilter::Config filter_config(const NewtonRaphsonParams& p) {
-    NewtonRaphsonFilter::Config c;
-    c.differences = p.differences;
-    c.s0 = p.s0;
-    c.p0 = p.p0;
-    c.q_diag = p.q_diag;
-    c.r_diag = p.r_diag;
-    return c;
-  }
   Vec2 centre_step(const Sample& sample) override {
-    filter_.update(sample.position_m, sample.cost);
-    const auto& s = filter_.state();
+    filter().update(sample.position_m, sample.cost);
+    const auto& s = filter().state();
     return newton_raphson_step(s.head<2>(), s.tail<2>(), params_.gamma, params_.guard, params_.hessian_floor_per_m2);
   }
-  void reset_estimator() override { filter_.reset(); }
-  void fill_estimate(Estimate& e) const override {
-    e.state = filter_.state();
-    e.covariance = filter_.covariance().diagonal();
-    e.state_size = 4;
-  }
-  void add_estimator_counters(SeekerCounters& c) const override {
-    c.skipped_samples += filter_.skipped_samples();
-    c.rejected_rows += filter_.rejected_rows();
-    c.rejected_updates += filter_.rejected_updates();
-  }
-
   NewtonRaphsonParams params_;
-  NewtonRaphsonFilter filter_;
 };
 
 }  // namespace

@@ -11,11 +11,12 @@ namespace upwash::sim {
 
 TuningSpace TuningSpace::centred_on(const esc::NewtonRaphsonParams& nr) {
   TuningSpace space;
-  for (int i = 0; i < 4; ++i) space.q_centre_log10[i] = std::log10(nr.q_diag[i]);
+  const esc::NewtonRaphsonFilter::Config& filter = nr.filter;
+  for (int i = 0; i < 4; ++i) space.q_centre_log10[i] = std::log10(filter.q_diag[i]);
   double sum_log = 0.0;
-  for (double r : nr.r_diag) sum_log += std::log10(r);
-  space.r_centre_log10 = nr.r_diag.empty() ? space.r_centre_log10 : sum_log / static_cast<double>(nr.r_diag.size());
-  space.r_entries = nr.differences;
+  for (double r : filter.r_diag) sum_log += std::log10(r);
+  space.r_centre_log10 = filter.r_diag.empty() ? space.r_centre_log10 : sum_log / static_cast<double>(filter.r_diag.size());
+  space.r_entries = filter.differences;
   return space;
 }
 
@@ -64,7 +65,7 @@ std::vector<std::string> TuningSpace::dimension_names() const {
 
 TuningProblem::TuningProblem(const config::Scenario& base, CostSource source, TuningFitnessSettings settings)
     : TuningProblem(base, source,
-                    base.followers.empty() ? TuningSpace{} : TuningSpace::centred_on(base.followers.front().nr),
+                    base.followers.empty() ? TuningSpace{} : TuningSpace::centred_on(base.followers.front().controller.params<esc::NewtonRaphsonParams>()),
                     std::move(settings)) {}
 
 TuningProblem::TuningProblem(const config::Scenario& base, CostSource source, TuningSpace space,
@@ -74,10 +75,11 @@ TuningProblem::TuningProblem(const config::Scenario& base, CostSource source, Tu
   if (settings_.starts_b.empty()) throw std::invalid_argument("tune: no start");
   const double b = base.leader.aircraft.span_m;
   config::FollowerSpec tuned = base.followers.front();
-  tuned.controller = config::ControllerKind::NewtonRaphson;
-  if (space_.r_entries != tuned.nr.differences)
+  tuned.controller.choose<esc::NewtonRaphsonParams>();
+  const esc::NewtonRaphsonFilter::Config& filter = tuned.controller.params<esc::NewtonRaphsonParams>().filter;
+  if (space_.r_entries != filter.differences)
     throw std::invalid_argument("tune: the box has " + std::to_string(space_.r_entries) + " R entries but nr.differences is " +
-                                std::to_string(tuned.nr.differences));
+                                std::to_string(filter.differences));
   const double side = tuned.start_m.y() >= 0.0 ? 1.0 : -1.0;
   scenario_.followers.clear();
   for (std::size_t i = 0; i < settings_.starts_b.size(); ++i) {
@@ -91,7 +93,7 @@ TuningProblem::TuningProblem(const config::Scenario& base, CostSource source, Tu
     scenario_.followers.push_back(std::move(f));
   }
   context_ = std::make_shared<const StudyContext>(scenario_, source, settings_.table_step_b);
-  const double p0 = tuned.nr.p0;
+  const double p0 = filter.p0;
   penalty_ = settings_.non_convergence_penalty >= 0.0 ? settings_.non_convergence_penalty
                                                       : kEq30Weights.sum() * p0 * scenario_.duration_s;
 }

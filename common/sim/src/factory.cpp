@@ -10,12 +10,7 @@ std::unique_ptr<flight::LeaderPath> make_leader_path(const config::LeaderSpec& l
 }
 
 std::unique_ptr<esc::ExtremumSeeker> make_seeker(const config::FollowerSpec& f, double dt_s) {
-  std::unique_ptr<esc::ExtremumSeeker> seeker;
-  switch (f.controller) {
-    case config::ControllerKind::NewtonRaphson: seeker = esc::make_newton_raphson(f.nr, f.envelope, dt_s); break;
-    case config::ControllerKind::Classic: seeker = esc::make_classic_ekf(f.classic, f.envelope, dt_s); break;
-    case config::ControllerKind::Perturbation: seeker = esc::make_perturbation(f.perturbation, f.envelope, dt_s); break;
-  }
+  std::unique_ptr<esc::ExtremumSeeker> seeker = f.controller.make(f.envelope, dt_s);
   seeker->reset(Eigen::Vector2d(f.start_m.y(), f.start_m.z()));
   return seeker;
 }

@@ -87,12 +87,13 @@ NoiseCovariances load_tuned_file(const std::string& path) {
 int apply_to_newton_raphson_followers(config::Scenario& scenario, const NoiseCovariances& c) {
   int changed = 0;
   for (config::FollowerSpec& f : scenario.followers) {
-    if (f.controller != config::ControllerKind::NewtonRaphson) continue;
-    if (c.r_diag.size() != 1 && c.r_diag.size() != static_cast<std::size_t>(f.nr.differences))
+    if (!f.controller.chosen_is<esc::NewtonRaphsonParams>()) continue;
+    esc::NewtonRaphsonFilter::Config& filter = f.controller.params<esc::NewtonRaphsonParams>().filter;
+    if (c.r_diag.size() != 1 && c.r_diag.size() != static_cast<std::size_t>(filter.differences))
       throw std::invalid_argument("tuned r_diag has " + std::to_string(c.r_diag.size()) + " entries; follower " + f.id +
-                                  " needs 1 or " + std::to_string(f.nr.differences) + " (nr.differences)");
-    f.nr.q_diag = c.q_diag;
-    f.nr.r_diag = c.r_diag;
+                                  " needs 1 or " + std::to_string(filter.differences) + " (nr.differences)");
+    filter.q_diag = c.q_diag;
+    filter.r_diag = c.r_diag;
     ++changed;
   }
   return changed;

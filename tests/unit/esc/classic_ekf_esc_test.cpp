@@ -42,7 +42,7 @@ TEST(ClassicEkfEsc, IntegratesTheGradientPerSecond) {
     const Vec2 start(15.0, 4.0);
     seeker->reset(start);
     seeker->step({0.0, start, -1e-3});
-    const Vec2 expected = start - p.gain * p.s0 * dt;
+    const Vec2 expected = start - p.gain * p.filter.s0 * dt;
     EXPECT_NEAR((seeker->estimate().centre_m - expected).norm(), 0.0, 1e-12) << "dt = " << dt;
   }
 }
@@ -51,13 +51,7 @@ TEST(ClassicEkfEsc, EstimateIsTheGradientFilterFedWithTheMeasuredSamples) {
   const ClassicEkfParams p;
   auto seeker = make_classic_ekf(p, EnvelopeLimits{}, kDt_s);
   EXPECT_EQ(seeker->name(), "classic");
-  GradientFilter::Config c;
-  c.differences = p.differences;
-  c.s0 = p.s0;
-  c.p0 = p.p0;
-  c.q_diag = p.q_diag;
-  c.r_diag = p.r_diag;
-  GradientFilter reference(c);
+  GradientFilter reference(p.filter);
   const QuadraticBowl bowl;
   Vec2 x(15.0, 4.0);
   seeker->reset(x);
@@ -79,7 +73,7 @@ TEST(ClassicEkfEsc, RejectsInvalidParameters) {
   p.gain = -1.0;
   EXPECT_THROW(make_classic_ekf(p, EnvelopeLimits{}, kDt_s), std::invalid_argument);
   p = ClassicEkfParams{};
-  p.differences = 0;
+  p.filter.differences = 0;
   EXPECT_THROW(make_classic_ekf(p, EnvelopeLimits{}, kDt_s), std::invalid_argument);
 }
 

@@ -16,14 +16,7 @@ namespace {
 using test::QuadraticBowl;
 
 NewtonRaphsonFilter::Config default_nr_config() {
-  const NewtonRaphsonParams p;  // the controller's defaults: the filter is tested as it is flown
-  NewtonRaphsonFilter::Config c;
-  c.differences = p.differences;
-  c.s0 = p.s0;
-  c.p0 = p.p0;
-  c.q_diag = p.q_diag;
-  c.r_diag = p.r_diag;
-  return c;
+  return NewtonRaphsonParams{}.filter;  // the controller's defaults: the filter is tested as it is flown
 }
 
 // Dither about a fixed centre, as the ESC commands it.
@@ -99,14 +92,7 @@ TEST(DifferenceKalmanFilter, HessianSignConventionEstimatesPlusH) {
 }
 
 TEST(DifferenceKalmanFilter, GradientOnlyFilterRecoversGradientOfPlane) {
-  GradientFilter::Config c;
-  const ClassicEkfParams p;
-  c.differences = p.differences;
-  c.s0 = p.s0;
-  c.p0 = p.p0;
-  c.q_diag = p.q_diag;
-  c.r_diag = p.r_diag;
-  GradientFilter kf(c);
+  GradientFilter kf(ClassicEkfParams{}.filter);
   const Vec2 g_true(3e-4, -7e-4);
   const Dither d;
   for (int k = 0; k <= 2000; ++k) {

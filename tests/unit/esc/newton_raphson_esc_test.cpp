@@ -122,7 +122,7 @@ TEST(NewtonRaphsonEsc, ThePapersStartStateWithNegativeH11StillMovesDownhill) {
   // while the filter learns.
   const QuadraticBowl bowl;
   const NewtonRaphsonParams p;
-  ASSERT_LT(p.s0[2], 0.0);
+  ASSERT_LT(p.filter.s0[2], 0.0);
   auto seeker = make_newton_raphson(p, EnvelopeLimits{}, kDt_s);
   const auto r = test::run_closed_loop(
       *seeker, [&](const Vec2& x) { return bowl.cost(x); }, bowl.optimum_m, Vec2(2.4 * test::kSpan_m, 0.6 * test::kSpan_m), 2.0);
@@ -138,13 +138,7 @@ TEST(NewtonRaphsonEsc, EstimateIsTheFilterFedWithTheMeasuredSamples) {
   const NewtonRaphsonParams p;
   auto seeker = make_newton_raphson(p, EnvelopeLimits{}, kDt_s);
   EXPECT_EQ(seeker->name(), "nr");
-  NewtonRaphsonFilter::Config c;
-  c.differences = p.differences;
-  c.s0 = p.s0;
-  c.p0 = p.p0;
-  c.q_diag = p.q_diag;
-  c.r_diag = p.r_diag;
-  NewtonRaphsonFilter reference(c);
+  NewtonRaphsonFilter reference(p.filter);
   const QuadraticBowl bowl;
   Vec2 x(15.0, 4.0);
   seeker->reset(x);
@@ -157,11 +151,11 @@ TEST(NewtonRaphsonEsc, EstimateIsTheFilterFedWithTheMeasuredSamples) {
   EXPECT_EQ(e.state, reference.state());
   EXPECT_EQ(e.covariance, reference.covariance().diagonal());  // what J (eq 30) sums
   EXPECT_TRUE((e.covariance.array() > 0.0).all());
-  EXPECT_TRUE((e.covariance.array() < p.p0).all());  // it learnt something
+  EXPECT_TRUE((e.covariance.array() < p.filter.p0).all());  // it learnt something
   // reset() returns the estimator to s0, P0.
   seeker->reset(Vec2(15.0, 4.0));
-  EXPECT_EQ(seeker->estimate().state, p.s0);
-  EXPECT_EQ(seeker->estimate().covariance, Eigen::Vector4d::Constant(p.p0));
+  EXPECT_EQ(seeker->estimate().state, p.filter.s0);
+  EXPECT_EQ(seeker->estimate().covariance, Eigen::Vector4d::Constant(p.filter.p0));
 }
 
 TEST(NewtonRaphsonEsc, RejectsInvalidParameters) {
@@ -172,7 +166,7 @@ TEST(NewtonRaphsonEsc, RejectsInvalidParameters) {
   p.hessian_floor_per_m2 = 0.0;
   EXPECT_THROW(make_newton_raphson(p, EnvelopeLimits{}, kDt_s), std::invalid_argument);
   p = NewtonRaphsonParams{};
-  p.r_diag = {1.0, 2.0, 3.0};
+  p.filter.r_diag = {1.0, 2.0, 3.0};
   EXPECT_THROW(make_newton_raphson(p, EnvelopeLimits{}, kDt_s), std::invalid_argument);
   EXPECT_THROW(make_newton_raphson(NewtonRaphsonParams{}, EnvelopeLimits{}, 0.0), std::invalid_argument);
 }

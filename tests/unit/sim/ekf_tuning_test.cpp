@@ -22,7 +22,7 @@ sim::TuningProblem small_problem(sim::CostSource source = sim::CostSource::Table
 
 sim::NoiseCovariances project_defaults() {
   const esc::NewtonRaphsonParams nr;
-  return {nr.q_diag, nr.r_diag};
+  return {nr.filter.q_diag, nr.filter.r_diag};
 }
 
 }  // namespace

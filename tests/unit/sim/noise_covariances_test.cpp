@@ -54,8 +54,8 @@ TEST(TunedFile, PastesUnderAFollowersNrKey) {
   for (std::string line; std::getline(lines, line);) yaml += "      " + line + "\n";
   const config::Scenario sc = config::parse_scenario(yaml, "pasted.yaml");
   ASSERT_EQ(sc.followers.size(), 1u);
-  EXPECT_EQ(sc.followers[0].nr.q_diag, c.q_diag);
-  EXPECT_EQ(sc.followers[0].nr.r_diag, c.r_diag);
+  EXPECT_EQ(sc.followers[0].controller.params<esc::NewtonRaphsonParams>().filter.q_diag, c.q_diag);
+  EXPECT_EQ(sc.followers[0].controller.params<esc::NewtonRaphsonParams>().filter.r_diag, c.r_diag);
 }
 
 TEST(TunedFile, AppliedToAScenarioSurvivesItsResolvedYaml) {
@@ -64,17 +64,17 @@ TEST(TunedFile, AppliedToAScenarioSurvivesItsResolvedYaml) {
   config::Scenario sc = config::paper_single_scenario();
   config::FollowerSpec classic = sc.followers[0];
   classic.id = "classic1";
-  classic.controller = config::ControllerKind::Classic;
+  classic.controller.choose<esc::ClassicEkfParams>();
   classic.start_m.y() = -classic.start_m.y();
   classic.envelope = config::default_envelope(classic.start_m, sc.leader.aircraft.span_m);
   sc.followers.push_back(classic);
   const sim::NoiseCovariances c = awkward_values();
   EXPECT_EQ(sim::apply_to_newton_raphson_followers(sc, c), 1);
   const config::Scenario back = config::parse_scenario(config::to_yaml(sc), "resolved.yaml");
-  for (int i = 0; i < 4; ++i) EXPECT_NEAR(back.followers[0].nr.q_diag[i] / c.q_diag[i], 1.0, 1e-9);
-  ASSERT_EQ(back.followers[0].nr.r_diag.size(), 10u);
-  for (std::size_t n = 0; n < 10; ++n) EXPECT_NEAR(back.followers[0].nr.r_diag[n] / c.r_diag[n], 1.0, 1e-9);
-  EXPECT_EQ(back.followers[1].nr.q_diag, esc::NewtonRaphsonParams{}.q_diag) << "the classic follower is left alone";
+  for (int i = 0; i < 4; ++i) EXPECT_NEAR(back.followers[0].controller.params<esc::NewtonRaphsonParams>().filter.q_diag[i] / c.q_diag[i], 1.0, 1e-9);
+  ASSERT_EQ(back.followers[0].controller.params<esc::NewtonRaphsonParams>().filter.r_diag.size(), 10u);
+  for (std::size_t n = 0; n < 10; ++n) EXPECT_NEAR(back.followers[0].controller.params<esc::NewtonRaphsonParams>().filter.r_diag[n] / c.r_diag[n], 1.0, 1e-9);
+  EXPECT_EQ(back.followers[1].controller.params<esc::NewtonRaphsonParams>().filter.q_diag, esc::NewtonRaphsonParams{}.filter.q_diag) << "the classic follower is left alone";
 }
 
 TEST(TunedFile, RSizeMustFitTheDifferences) {

@@ -35,8 +35,8 @@ TEST(StudyCostModel, TunedFiguresOnTheTableMatchTheWakeModel) {
   const config::Scenario sc = config::paper_single_scenario();
   const sim::TuningProblem table(sc, sim::CostSource::Table), wake(sc, sim::CostSource::WakeModel);
   const esc::NewtonRaphsonParams nr;
-  for (const sim::NoiseCovariances& c : {sim::NoiseCovariances{nr.q_diag, nr.r_diag},
-                                         sim::NoiseCovariances{nr.q_diag * 3e-3, {3e-19}}}) {
+  for (const sim::NoiseCovariances& c : {sim::NoiseCovariances{nr.filter.q_diag, nr.filter.r_diag},
+                                         sim::NoiseCovariances{nr.filter.q_diag * 3e-3, {3e-19}}}) {
     const sim::TuningEvaluation t = table.evaluate(c), w = wake.evaluate(c);
     EXPECT_NEAR(t.j_sum / w.j_sum, 1.0, 0.05);
     ASSERT_EQ(t.starts.size(), 2u);

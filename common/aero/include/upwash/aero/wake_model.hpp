@@ -7,6 +7,8 @@
 // the free-trailing filaments run along wind-axis -x.
 #pragma once
 
+#include "upwash/params/table.hpp"
+
 #include <Eigen/Core>
 #include <memory>
 #include <string>
@@ -76,6 +78,11 @@ struct WakeOptions {
   /// The node count actually used far from the bound vortex (quadrature_nodes or the default).
   int base_quadrature_nodes() const { return quadrature_nodes > 0 ? quadrature_nodes : kDefaultQuadratureNodes; }
 };
+
+/// The wake options' parameter table (names, ranges, help; set(), describe() and the scenario's `wake:` use it).
+const params::Table<WakeOptions>& wake_options_table();
+/// The aircraft's parameter table (a scenario's `aircraft:`, the lab's `--set`).
+const params::Table<AircraftParams>& aircraft_table();
 
 /// Induced coefficient changes of a follower (eqs 4-5).
 struct InducedCoefficients {

@@ -4,10 +4,12 @@
 #pragma once
 
 #include "upwash/aero/wake_model.hpp"
-#include "upwash/esc/extremum_seeker.hpp"
+#include "upwash/esc/controllers.hpp"
 #include "upwash/flight/autopilot.hpp"
+#include "upwash/params/table.hpp"
 
 #include <Eigen/Core>
+#include <array>
 #include <cstdint>
 #include <stdexcept>
 #include <string>
@@ -16,9 +18,14 @@
 namespace upwash::config {
 
 enum class ClockMode { Lockstep, Wall };
-enum class ControllerKind { NewtonRaphson, Classic, Perturbation };
 enum class AutopilotKind { Ideal, SecondOrder };
 enum class PathKind { Straight, Meander };
+
+/// Each enum's words in scenario files (the controllers' words are their registration: esc/controllers.hpp).
+inline constexpr std::array<params::Word<ClockMode>, 2> kClockWords{{{"lockstep", ClockMode::Lockstep}, {"wall", ClockMode::Wall}}};
+inline constexpr std::array<params::Word<AutopilotKind>, 2> kAutopilotWords{
+    {{"ideal", AutopilotKind::Ideal}, {"second-order", AutopilotKind::SecondOrder}}};
+inline constexpr std::array<params::Word<PathKind>, 2> kPathWords{{{"straight", PathKind::Straight}, {"meander", PathKind::Meander}}};
 
 /// The formation's leader.
 struct LeaderSpec {
@@ -35,10 +42,7 @@ struct FollowerSpec {
   std::string id;
   aero::AircraftParams aircraft;
   Eigen::Vector3d start_m = Eigen::Vector3d::Zero();  ///< start offset in the leader's body frame [m]
-  ControllerKind controller = ControllerKind::NewtonRaphson;
-  esc::NewtonRaphsonParams nr;
-  esc::ClassicEkfParams classic;
-  esc::PerturbationParams perturbation;
+  esc::ControllerSettings controller;  ///< which controller flies, and every controller's parameters
   esc::EnvelopeLimits envelope;
   AutopilotKind autopilot = AutopilotKind::Ideal;
   flight::SecondOrderParams second_order;
@@ -75,7 +79,12 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& source)
 std::string to_yaml(const Scenario& scenario);
 
 /// Lengths in config files: a number is metres, "2.4b" is spans of `span_m`. Throws std::invalid_argument.
-double parse_length(const std::string& text, double span_m);
+using params::parse_length;
+
+/// Every parameter set of a scenario file with its keys, units, defaults, ranges and help, in file order.
+std::vector<params::ParameterSet> parameter_sets();
+/// parameter_sets() as Markdown: docs/PARAMETERS.md's key list (`upwash-lab params --markdown`; a test checks).
+std::string parameters_markdown();
 
 /// Default envelope of a follower on the side of `start_m` (y > 0 left, y < 0 right).
 esc::EnvelopeLimits default_envelope(const Eigen::Vector3d& start_m, double span_m);

@@ -3,9 +3,12 @@
 // the measured Delta C_D [-], minimised.
 #pragma once
 
+#include "upwash/esc/difference_kalman_filter.hpp"
 #include "upwash/esc/safety_envelope.hpp"
+#include "upwash/params/words.hpp"
 
 #include <Eigen/Core>
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -64,16 +67,17 @@ enum class HessianGuard {
   SaddleFree,  ///< step = -gamma g_i / max(|H_ii|, floor): always downhill (default)
   Raw,         ///< the paper's -gamma g_i / H_ii, only |H_ii| floored to avoid division by zero
 };
+/// HessianGuard's words in files and on the command line.
+inline constexpr std::array<params::Word<HessianGuard>, 2> kHessianGuardWords{{
+    {"saddle-free", HessianGuard::SaddleFree}, {"raw", HessianGuard::Raw}}};
 
 /// Paper section 5.2 Newton-Raphson ESC with an EKF on s = [g1, g2, H11, H22].
 struct NewtonRaphsonParams {
   double gamma = 4e-4;              ///< Newton step size per tick [-]
-  int differences = 10;             ///< N delayed differences in the measurement
+  /// The EKF: N delayed differences, s0 (the paper's), P0 = p0 I, Q and R (one value for all rows
+  /// or one per difference); this project's default Q, R are set in newton_raphson_esc.cpp.
+  NewtonRaphsonFilter::Config filter;
   Dither dither;
-  Eigen::Vector4d s0{0.2624e-4, 0.1368e-4, -0.0342e-4, 0.0327e-4};  ///< initial state (paper)
-  double p0 = 1e-6;                 ///< initial covariance P0 = p0 I
-  Eigen::Vector4d q_diag;           ///< process noise Q (diagonal); default set in the .cpp
-  std::vector<double> r_diag;       ///< measurement noise R: one value (all rows) or one per difference
   HessianGuard guard = HessianGuard::SaddleFree;
   double hessian_floor_per_m2 = 1e-6;
   SampleGate gate;
@@ -84,12 +88,8 @@ struct NewtonRaphsonParams {
 /// Classic EKF ESC: EKF on the gradient only, centre integrated: c -= gain g dt.
 struct ClassicEkfParams {
   double gain = 3e4;                ///< integral gain [m^2/s per unit gradient]
-  int differences = 10;
+  GradientFilter::Config filter;    ///< the EKF on [g1, g2]; defaults set in classic_ekf_esc.cpp
   Dither dither;
-  Eigen::Vector2d s0{0.2624e-4, 0.1368e-4};
-  double p0 = 1e-6;
-  Eigen::Vector2d q_diag;
-  std::vector<double> r_diag;
   SampleGate gate;
   /// Paper values (section 5.3) and this project's default Q, R (see classic_ekf_esc.cpp).
   ClassicEkfParams();
