@@ -134,3 +134,19 @@ TEST(WakeOptions, ValidateCatchesFieldsSetDirectly) {
 }
 
 }  // namespace
+
+TEST(WakeOptions, NumbersAreParsedStrictly) {
+  EXPECT_NE(refusal("kappa", "1.5abc").find("expected a number, got '1.5abc'"), std::string::npos);
+  EXPECT_NE(refusal("kappa", " 1").find("expected a number"), std::string::npos);
+  EXPECT_NE(refusal("stations", "11x").find("expected an integer, got '11x'"), std::string::npos);
+}
+
+TEST(WakeOptions, TheTableIsWhatSetDescribeAndNamesUse) {
+  EXPECT_EQ(upwash::aero::wake_options_table().keys(), WakeOptions::names());
+  WakeOptions o;
+  o.set("axes", "body");
+  const upwash::params::Row<WakeOptions>* row = upwash::aero::wake_options_table().find("axes");
+  ASSERT_NE(row, nullptr);
+  EXPECT_EQ(row->show(o), "body");
+  EXPECT_EQ(row->range, "wind|body");
+}

@@ -12,6 +12,7 @@
 #include <functional>
 #include <map>
 #include <memory>
+#include <numbers>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -342,7 +343,7 @@ struct Rows {
   }
 
  private:
-  static constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
+  static constexpr double kDegToRad = std::numbers::pi / 180.0;
 };
 
 /// `--set`-style assignments as a Source: "KEY=VALUE", KEY dotted for sections ("dither.amplitude"),
