@@ -22,7 +22,7 @@ study::TuningProblem small_problem(study::CostSource source = study::CostSource:
 
 study::NoiseCovariances project_defaults() {
   const esc::NewtonRaphsonParams nr;
-  return {nr.q_diag, nr.r_diag};
+  return {nr.filter.q_diag, nr.filter.r_diag};
 }
 
 }  // namespace
