@@ -15,7 +15,10 @@ option(UPWASH_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer
 option(UPWASH_BUILD_TESTS "Build unit tests" ON)
 option(UPWASH_BUILD_BENCH "Build benchmarks" ON)
 option(UPWASH_BUILD_DDS "Build the DDS layer and services" ON)
-set(UPWASH_DDS_VENDOR "fastdds" CACHE STRING "DDS vendor: fastdds or cyclonedds")
+# The vendor list lives in common/dds/VENDORS (one per line, the first the default).
+file(STRINGS ${PROJECT_SOURCE_DIR}/common/dds/VENDORS UPWASH_DDS_VENDORS REGEX "^[a-z]")
+list(GET UPWASH_DDS_VENDORS 0 _upwash_default_vendor)
+set(UPWASH_DDS_VENDOR "${_upwash_default_vendor}" CACHE STRING "DDS vendor, one of common/dds/VENDORS")
 
 include(cmake/UpwashWarnings.cmake)
 

@@ -1,7 +1,6 @@
 # common/dds: the vendor-neutral DDS layer (include/, src/) and one backend
 # folder per vendor. UPWASH_DDS_VENDOR picks the backend at configure time; the
 # library target is upwash_dds (alias upwash::dds) either way.
-set(UPWASH_DDS_VENDORS fastdds cyclonedds)
 set_property(CACHE UPWASH_DDS_VENDOR PROPERTY STRINGS ${UPWASH_DDS_VENDORS})
 if(NOT UPWASH_DDS_VENDOR IN_LIST UPWASH_DDS_VENDORS)
   list(JOIN UPWASH_DDS_VENDORS ", " _valid_vendors)

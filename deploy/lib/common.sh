@@ -20,6 +20,9 @@ upwash_install_packages() {
   fi
 }
 
+# upwash_vendors: the DDS vendors, one per line, the default first (common/dds/VENDORS).
+upwash_vendors() { grep -v '^#' "$UPWASH_ROOT/common/dds/VENDORS"; }
+
 # upwash_build BUILD_DIR [cmake args...]: configure (once) and build everything.
 upwash_build() {
   local dir="$1"; shift

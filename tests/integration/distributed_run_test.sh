@@ -42,7 +42,7 @@ case "$case_name" in
     check "both followers converge" converged "$tmp/run"
     check "summary names vendor and processes" /usr/bin/python3 -c "
 import json; s=json.load(open('$tmp/run/summary.json'))
-assert s['vendor'] in ('fastdds','cyclonedds'), s['vendor']
+assert s['vendor'] in [l.strip() for l in open('$src/common/dds/VENDORS') if not l.startswith('#')], s['vendor']
 names=[p['name'] for p in s['processes']]; assert len(names)==8 and all(p['exit_code']==0 and p['pid']>0 for p in s['processes']), s['processes']"
     for f in scenario.yaml poses.csv drag_samples.csv esc_commands.csv esc_state.csv summary.json; do
       check "run folder has $f" test -s "$tmp/run/$f"
