@@ -1,3 +1,2 @@
-upwash_add_test(flight_autopilot_test SOURCES autopilot_test.cpp LIBS upwash::flight)
-upwash_add_test(flight_leader_path_test SOURCES leader_path_test.cpp LIBS upwash::flight)
-upwash_add_test(flight_follower_test SOURCES follower_test.cpp LIBS upwash::flight)
+# Unit tests of common/flight.
+upwash_add_test(upwash_flight_tests SOURCES test_autopilot.cpp test_follower.cpp test_leader_path.cpp LIBS upwash::flight)

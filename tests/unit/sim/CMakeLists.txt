@@ -1,5 +1,4 @@
-upwash_add_test(sim_metrics_test SOURCES test_metrics.cpp LIBS upwash::sim)
-upwash_add_test(sim_optimum_test SOURCES test_optimum.cpp LIBS upwash::sim)
-upwash_add_test(sim_formation_sim_test SOURCES test_formation_sim.cpp LIBS upwash::sim)
-upwash_add_test(sim_run_folder_test SOURCES test_run_folder.cpp LIBS upwash::sim)
-upwash_add_test(sim_run_tally_test SOURCES test_run_tally.cpp LIBS upwash::sim)
+# Unit tests of common/sim.
+upwash_add_test(upwash_sim_tests
+  SOURCES test_formation_sim.cpp test_metrics.cpp test_optimum.cpp test_run_folder.cpp test_run_tally.cpp
+  LIBS upwash::sim)

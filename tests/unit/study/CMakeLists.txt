@@ -1,10 +1,7 @@
-upwash_add_test(study_cost_table_test SOURCES test_cost_table.cpp LIBS upwash::study)
-upwash_add_test(study_ekf_tuning_test SOURCES test_ekf_tuning.cpp LIBS upwash::study)
-upwash_add_test(study_noise_covariances_test SOURCES test_noise_covariances.cpp LIBS upwash::study)
-upwash_add_test(study_montecarlo_test SOURCES test_montecarlo.cpp LIBS upwash::study)
-target_compile_definitions(study_montecarlo_test PRIVATE UPWASH_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/deploy/scenarios")
-# Full-resolution tables and full wake-model runs: label `slow` so the sanitizer pass can skip it.
-add_executable(study_cost_model_test test_study_cost_model.cpp)
-upwash_target_defaults(study_cost_model_test)
-target_link_libraries(study_cost_model_test PRIVATE upwash::study GTest::gtest_main)
-gtest_discover_tests(study_cost_model_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS slow)
+# Unit tests of common/study.
+upwash_add_test(upwash_study_tests
+  SOURCES test_cost_table.cpp test_ekf_tuning.cpp test_montecarlo.cpp test_noise_covariances.cpp
+  LIBS upwash::study)
+target_compile_definitions(upwash_study_tests PRIVATE UPWASH_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/deploy/scenarios")
+# Full-resolution tables and full wake-model runs: label `slow` so the sanitizer pass can skip them.
+upwash_add_test(upwash_study_slow_tests SOURCES test_study_cost_model.cpp LIBS upwash::study LABELS slow)

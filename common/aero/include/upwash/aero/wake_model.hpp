@@ -45,7 +45,7 @@ struct WakeOptions {
   /// distance halves). With the core-radius pole subtracted analytically (see wake_model.cpp), the
   /// worst velocity error on x in [-10b, -0.5b], |y| <= 3b, |z| <= b, tip region included, relative to
   /// max(|V|, 0.01 kappa mu Gamma0 / b), measured against adaptive quadrature
-  /// (tests/unit/aero/wake_quadrature_test.cpp), is 8.7e-8 with 12 nodes, 1.0e-9 with 16,
+  /// (tests/unit/aero/test_wake_quadrature.cpp), is 8.7e-8 with 12 nodes, 1.0e-9 with 16,
   /// 1.0e-11 with 20, 1.1e-13 with 24. 20 meets the required 1e-9 with a factor 100 to spare.
   static constexpr int kDefaultQuadratureNodes = 20;
   /// Largest quadrature_nodes accepted by set()/validate().

@@ -1,7 +1,7 @@
 // The Kalman filter over delayed differences (paper eqs 13-14) on known quadratics.
 #include "upwash/esc/difference_kalman_filter.hpp"
 
-#include "esc_test_support.hpp"
+#include "test_support.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,7 +1,7 @@
 // The safety envelope, alone and behind every controller fed with garbage.
 #include "upwash/esc/safety_envelope.hpp"
 
-#include "esc_test_support.hpp"
+#include "test_support.hpp"
 
 #include <gtest/gtest.h>
 

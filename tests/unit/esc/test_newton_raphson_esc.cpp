@@ -1,5 +1,5 @@
 // Newton-Raphson ESC (paper eqs 10-15) on quadratic bowls, and its Hessian guard.
-#include "esc_test_support.hpp"
+#include "test_support.hpp"
 #include "upwash/esc/difference_kalman_filter.hpp"
 
 #include <gtest/gtest.h>

@@ -1,5 +1,5 @@
 // Classic EKF ESC (paper section 5.3): gradient-only EKF, centre integrated per second.
-#include "esc_test_support.hpp"
+#include "test_support.hpp"
 #include "upwash/esc/difference_kalman_filter.hpp"
 
 #include <gtest/gtest.h>

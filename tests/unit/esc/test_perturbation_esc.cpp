@@ -1,5 +1,5 @@
 // Perturbation ESC (paper section 5.3, "traditional ESC"): high-pass, demodulate, integrate.
-#include "esc_test_support.hpp"
+#include "test_support.hpp"
 
 #include <gtest/gtest.h>
 
