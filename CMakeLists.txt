@@ -20,7 +20,7 @@ file(STRINGS ${PROJECT_SOURCE_DIR}/common/dds/VENDORS UPWASH_DDS_VENDORS REGEX "
 list(GET UPWASH_DDS_VENDORS 0 _upwash_default_vendor)
 set(UPWASH_DDS_VENDOR "${_upwash_default_vendor}" CACHE STRING "DDS vendor, one of common/dds/VENDORS")
 
-include(cmake/UpwashWarnings.cmake)
+include(cmake/UpwashTargets.cmake)
 include(cmake/UpwashInstall.cmake)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)

@@ -31,18 +31,11 @@ add_custom_command(
   COMMENT "upwash idlc plugin: idl/upwash.idl"
   VERBATIM)
 
-add_library(upwash_dds
-  src/common.cpp
-  src/qos.cpp
-  ${_schema_headers}
-  ${_schema_dir}/${UPWASH_DDS_VENDOR}_convert.cpp)
-add_library(upwash::dds ALIAS upwash_dds)
-target_include_directories(upwash_dds
-  PUBLIC  ${CMAKE_CURRENT_SOURCE_DIR}/include ${_schema_dir}
+upwash_add_library(dds
+  src/common.cpp src/qos.cpp ${_schema_headers} ${_schema_dir}/${UPWASH_DDS_VENDOR}_convert.cpp)
+target_include_directories(upwash_dds PUBLIC ${_schema_dir}
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_compile_features(upwash_dds PUBLIC cxx_std_20)
 target_link_libraries(upwash_dds PUBLIC Threads::Threads)
-upwash_target_defaults(upwash_dds)
 
 # The backend adds its sources (and the generated-type library) to upwash_dds.
 add_subdirectory(${UPWASH_DDS_VENDOR})

@@ -4,10 +4,6 @@
 include(${PROJECT_SOURCE_DIR}/cmake/UpwashVersion.cmake)
 upwash_write_build_info(${CMAKE_CURRENT_BINARY_DIR}/generated/upwash_build_info.hpp)
 
-add_library(upwash_program STATIC src/paths.cpp src/version.cpp)
-add_library(upwash::program ALIAS upwash_program)
-target_include_directories(upwash_program PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
-                                          PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
+upwash_add_library(program src/paths.cpp src/version.cpp)
+target_include_directories(upwash_program PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_compile_definitions(upwash_program PRIVATE UPWASH_DATA_FROM_PROGRAM_DIR="${UPWASH_DATA_FROM_PROGRAM_DIR}")
-target_compile_features(upwash_program PUBLIC cxx_std_20)
-upwash_target_defaults(upwash_program)

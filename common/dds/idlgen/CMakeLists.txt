@@ -12,5 +12,5 @@ set_target_properties(upwash_idlgen PROPERTIES OUTPUT_NAME cycloneddsidlupwash P
                                                CXX_VISIBILITY_PRESET hidden)
 target_include_directories(upwash_idlgen SYSTEM PRIVATE ${UPWASH_IDLC_INCLUDE_DIR})
 target_link_libraries(upwash_idlgen PRIVATE ${UPWASH_CYCLONEDDS_IDL_LIB})
-target_compile_features(upwash_idlgen PRIVATE cxx_std_20 c_std_11)
+target_compile_features(upwash_idlgen PRIVATE c_std_11)
 upwash_target_defaults(upwash_idlgen)
