@@ -1,5 +1,5 @@
 // upwash-lab tune: the paper's section 5.2 / Table 1 experiment. Tunes the Newton-Raphson ESC's EKF
-// noise covariances Q and R with GA, PSO, PIO or IPIO on the fitness J of eq (30) from both starts
+// noise covariances Q and R with GA, PSO, PIO or IPIO on the fitness J of eq. (30) from both starts
 // (search space, fitness and penalty: common/study/include/upwash/study/ekf_tuning.hpp).
 #include "lab.hpp"
 
@@ -90,7 +90,7 @@ struct AlgorithmReport {
   bool have_sensitivity = false;
 };
 
-/// J at the box's lower corner (every Q and R at its smallest): J of eq (30) falls with the level of
+/// J at the box's lower corner (every Q and R at its smallest): J of eq. (30) falls with the level of
 /// Q and R, so this is the point a tuned result has to beat to be more than a corner.
 struct CornerCheck {
   study::TuningEvaluation lower;
@@ -288,7 +288,7 @@ int run(const Options& o) {
     std::ostringstream comment;
     comment << "upwash-lab tune: " << r.study.algorithm << ", best of " << o.repeats << " repeats (seed " << r.study.best().seed
             << "), population " << o.population << ", " << o.iterations << " iterations\n"
-            << "fitness " << r.study.best().result.best_f << " (J of eq 30 over " << fitness.starts_b.size()
+            << "fitness " << r.study.best().result.best_f << " (J of eq. (30) over " << fitness.starts_b.size()
             << " starts + penalties), scenario " << sc.name << "\n"
             << "paste under a follower's `nr:` key, or pass with `upwash-lab sim|compare --tuned FILE`";
     study::save_tuned_file(o.out_file, r.tuned, comment.str());
@@ -317,7 +317,7 @@ int run(const Options& o) {
     std::snprintf(line, sizeof line, "%s(%.2f b, %.2f b)", starts_text.empty() ? "" : ", ", s.x(), s.y());
     starts_text += line;
   }
-  std::printf("fitness: J of eq (30), weights (100, 100, 1, 1), summed over the starts %s;\n"
+  std::printf("fitness: J of eq. (30), weights (100, 100, 1, 1), summed over the starts %s;\n"
               "         + %.4g per start that does not converge; cost model: %s\n"
               "box: %zu log10 exponents, Q entries %.3g decades wide, R entries %.3g, centred on Q = diag(%.3g, %.3g, "
               "%.3g, %.3g), R = %.3g\n",
@@ -372,7 +372,7 @@ int run(const Options& o) {
 void add_tune_command(CLI::App& app, int& exit_code) {
   auto o = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand(
-      "tune", "Tune the NR-ESC's EKF Q and R (paper section 5.2, Table 1) with GA, PSO, PIO or IPIO on J of eq (30)");
+      "tune", "Tune the NR-ESC's EKF Q and R (paper section 5.2, Table 1) with GA, PSO, PIO or IPIO on J of eq. (30)");
   cmd->add_option("--algo", o->algorithm, "ga, pso, pio or ipio")->capture_default_str();
   cmd->add_flag("--compare", o->compare, "run all four algorithms with the same protocol and print one table");
   cmd->add_option("--repeats", o->repeats, "independent runs per algorithm (seeds SEED, SEED+1, ...)")->capture_default_str();

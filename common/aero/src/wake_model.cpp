@@ -1,4 +1,4 @@
-// Continuous horseshoe-vortex wake (paper eqs 1-3) and induced coefficients (eqs 4-5).
+// Continuous horseshoe-vortex wake (paper eqs. (1), (2), (3)) and induced coefficients (eqs. (4), (5)).
 //
 // Model, with Strength::TrailingDensity (DESIGN.md section 5): the wake is a continuum of
 // horseshoes; the horseshoe of half-span s has strength -dGamma/dy_c at y_c = s. With
@@ -8,7 +8,7 @@
 //   eq2x = Z/(X^2+Z^2) * B,  eq2z = X/(X^2+Z^2) * B,   B = int P~(theta) (Y-u)/R d theta
 //   eq3y = Z * int P(u) (1 - X/R)/D d theta,   eq3z = int P(u) (1 - X/R) (Y-u)/D d theta
 // with R = sqrt((Y-u)^2 + X^2 + Z^2) (r of the paper), D = (Y-u)^2 + Z^2 + RC^2, P(u) = u
-// (literal reading: P(u) = h (1 - u^2), i.e. Gamma(y_c) dy_c). The bound integral of eq 2 runs over
+// (literal reading: P(u) = h (1 - u^2), i.e. Gamma(y_c) dy_c). The bound integral of eq. (2) runs over
 // y_c in [-b/2, 0] with r at y_c and -y_c; folding its second half onto y_c > 0 gives the full-range
 // integral B with P~(theta) = P(u) for theta < 0 and -P(-u) for theta > 0 (= P for the odd default P).
 //
@@ -257,10 +257,10 @@ std::vector<double> WakeModel::station_offsets_m(const AircraftParams& follower)
 
 InducedCoefficients WakeModel::coefficients_from_mean_upwash(const AircraftParams& follower,
                                                              double mean_vz_mps) const {
-  // Eq 4 with one lift slope for every station: Delta C_L = C_Lalpha * mean(-V_Z,i / V).
+  // Eq. (4) with one lift slope for every station: Delta C_L = C_Lalpha * mean(-V_Z,i / V).
   InducedCoefficients result;
   result.delta_cl = options_.lift_slope_per_rad() * (-mean_vz_mps / follower.speed_mps);
-  // Eq 5, written as dCL (2 C_L + dCL) so that a small dCL does not cancel.
+  // Eq. (5), written as dCL (2 C_L + dCL) so that a small dCL does not cancel.
   result.delta_cd = result.delta_cl * (2.0 * follower.lift_coefficient + result.delta_cl) /
                     (std::numbers::pi * follower.oswald * follower.aspect_ratio());
   return result;

@@ -1,4 +1,4 @@
-// Newton-Raphson ESC (paper section 3, eqs 10-15): EKF on s = [g1, g2, H11, H22],
+// Newton-Raphson ESC (paper section 3, eqs. (10), (11), (12), (13), (14), (15)): EKF on s = [g1, g2, H11, H22],
 // centre c_{k+1} = c_k - gamma H^-1 g with a guarded diagonal H.
 #include "dithered_seeker.hpp"
 
@@ -23,7 +23,7 @@ namespace upwash::esc {
 // - Q_H = 1e-13 per tick [(1/m^2)^2]: small, yet lets H drift where the wake's curvature changes
 //   sign along the path.
 // With these, every test bowl converges at the rate gamma of an exact Newton step. Only the
-// ratios Q/R steer the closed loop; their level also scales P and so the fitness J (eq 30).
+// ratios Q/R steer the closed loop; their level also scales P and so the fitness J (eq. (30)).
 NewtonRaphsonParams::NewtonRaphsonParams() {
   filter.s0 = {0.2624e-4, 0.1368e-4, -0.0342e-4, 0.0327e-4};  // the paper's initial state
   filter.q_diag = {1e-9, 1e-9, 1e-13, 1e-13};

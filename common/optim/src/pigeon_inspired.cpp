@@ -21,7 +21,7 @@ void validate_flock(const PigeonFlockParams& p) {
 
 // What distinguishes IPIO from PIO in the map-and-compass phase.
 struct MapCompassRule {
-  bool improved = false;             // false: PIO (constant lambda, eq 26b); true: IPIO (eqs 28-29)
+  bool improved = false;             // false: PIO (constant lambda, eq. (26b)); true: IPIO (eqs. (28), (29))
   double constant_lambda = 0.4;      // PIO
   IpioParams ipio;                   // IPIO
 };
@@ -61,9 +61,9 @@ Result run_pigeons(const std::string& name, const Problem& problem, const RunSet
   for (int t = 1; t <= map_compass_iterations; ++t) {
     const Point gbest = run.best_x();
     const double lambda = lambdas[static_cast<std::size_t>(t - 1)];
-    const double decay = std::exp(-lambda * t);  // eq 26a: e^{-lambda t}
+    const double decay = std::exp(-lambda * t);  // eq. (26a): e^{-lambda t}
 
-    // Eq 29's weights use the flock's fitness at t - 1 relative to its mean.
+    // Eq. (29)'s weights use the flock's fitness at t - 1 relative to its mean.
     std::vector<double> omega;
     if (rule.improved) {
       const std::vector<double> positive = positive_fitness(fitness);
@@ -87,14 +87,14 @@ Result run_pigeons(const std::string& name, const Problem& problem, const RunSet
     for (std::size_t i = 0; i < x.size(); ++i) {
       detail::RandomStream rng(settings.seed, static_cast<std::uint64_t>(t), i, detail::Stream::Update);
       for (std::size_t d = 0; d < dims; ++d) {
-        // Eq 26a, rand drawn per dimension.
+        // Eq. (26a), rand drawn per dimension.
         v[i][d] = v[i][d] * decay + rng.uniform() * (gbest[d] - x[i][d]);
       }
       if (!rule.improved) {
-        for (std::size_t d = 0; d < dims; ++d) x[i][d] += v[i][d];  // eq 26b
+        for (std::size_t d = 0; d < dims; ++d) x[i][d] += v[i][d];  // eq. (26b)
         continue;
       }
-      // Eq 29: X(t) = w X(t-1) + (1 - w) V(t) + rand sigma X_gbest, sigma = w, in the chosen
+      // Eq. (29): X(t) = w X(t-1) + (1 - w) V(t) + rand sigma X_gbest, sigma = w, in the chosen
       // frame (see Eq29Frame); rand per dimension.
       const double w = omega[i];
       for (std::size_t d = 0; d < dims; ++d) {
@@ -126,7 +126,7 @@ Result run_pigeons(const std::string& name, const Problem& problem, const RunSet
     fitness = run.evaluate_generation(t, "map_compass", x);
   }
 
-  // Landmark operator (eq 27), iterations t1+1..t1+t2: keep the better half, fly towards the centre.
+  // Landmark operator (eq. (27)), iterations t1+1..t1+t2: keep the better half, fly towards the centre.
   for (int t = map_compass_iterations + 1; t <= settings.iterations; ++t) {
     const int keep = landmark_flock_size(static_cast<int>(x.size()), flock.min_landmark_flock);
     const std::vector<std::size_t> ranked = detail::rank_by_fitness(fitness);
@@ -139,7 +139,7 @@ Result run_pigeons(const std::string& name, const Problem& problem, const RunSet
     const Point xc = landmark_centre(kept_x, kept_f);
     for (std::size_t i = 0; i < kept_x.size(); ++i) {
       detail::RandomStream rng(settings.seed, static_cast<std::uint64_t>(t), i, detail::Stream::Update);
-      for (std::size_t d = 0; d < dims; ++d) kept_x[i][d] += rng.uniform() * (xc[d] - kept_x[i][d]);  // eq 27b
+      for (std::size_t d = 0; d < dims; ++d) kept_x[i][d] += rng.uniform() * (xc[d] - kept_x[i][d]);  // eq. (27b)
     }
     x = std::move(kept_x);
     fitness = run.evaluate_generation(t, "landmark", x);
@@ -163,7 +163,7 @@ Result PigeonInspired::minimise(const Problem& problem, const RunSettings& setti
 ImprovedPigeonInspired::ImprovedPigeonInspired(IpioParams params) : params_(params) {
   validate_flock(params_.flock);
   if (!(params_.tau_min > 0.0 && params_.tau_min <= params_.tau_max && params_.tau_max < 1.0))
-    throw std::invalid_argument("ipio: need 0 < tau_min <= tau_max < 1 (eq 28)");
+    throw std::invalid_argument("ipio: need 0 < tau_min <= tau_max < 1 (eq. (28))");
   if (!(params_.lambda0 > 0.0 && params_.lambda0 < 1.0)) throw std::invalid_argument("ipio: need 0 < lambda0 < 1");
 }
 
@@ -180,8 +180,8 @@ std::vector<double> sine_chaos_map_compass_factors(double lambda0, double tau_mi
   lambdas.reserve(static_cast<std::size_t>(t_max));
   double lambda = lambda0;
   for (int t = 1; t <= t_max; ++t) {
-    const double tau = tau_max - t * (tau_max - tau_min) / t_max;  // eq 28, second line
-    lambda = tau * std::sin(std::numbers::pi * lambda);           // eq 28, first line
+    const double tau = tau_max - t * (tau_max - tau_min) / t_max;  // eq. (28), second line
+    lambda = tau * std::sin(std::numbers::pi * lambda);           // eq. (28), first line
     lambdas.push_back(lambda);
   }
   return lambdas;
@@ -201,7 +201,7 @@ std::vector<double> positive_fitness(const std::vector<double>& fitness) {
     }
   std::vector<double> out(fitness.size(), std::numeric_limits<double>::infinity());
   if (!std::isfinite(lowest)) return out;
-  // Shift only when needed: the paper's J is positive and then eq 27's 1/fit is used as is.
+  // Shift only when needed: the paper's J is positive and then eq. (27)'s 1/fit is used as is.
   const bool shift = lowest <= 0.0;
   const double floor = 1e-9 * std::max(highest - lowest, std::abs(lowest)) + 1e-300;
   for (std::size_t i = 0; i < fitness.size(); ++i)
@@ -217,12 +217,12 @@ Point landmark_centre(const std::vector<Point>& positions, const std::vector<dou
   double total_weight = 0.0;
   for (std::size_t i = 0; i < positions.size(); ++i) {
     if (!std::isfinite(positive[i])) continue;
-    const double w = 1.0 / positive[i];  // eq 27: fit -> 1 / fit, so the better pigeons pull harder
+    const double w = 1.0 / positive[i];  // eq. (27): fit -> 1 / fit, so the better pigeons pull harder
     total_weight += w;
     for (std::size_t d = 0; d < dims; ++d) centre[d] += w * positions[i][d];
   }
   if (total_weight > 0.0 && std::isinf(total_weight)) {
-    // 1/fit overflowed (a fitness within ~1e-308 of zero): eq 27's limit is that pigeon.
+    // 1/fit overflowed (a fitness within ~1e-308 of zero): eq. (27)'s limit is that pigeon.
     std::size_t best = 0;
     for (std::size_t i = 1; i < positions.size(); ++i)
       if (positive[i] < positive[best]) best = i;

@@ -64,7 +64,7 @@ def draw_convergence(ax, data_dir):
     ax.set_yscale("log")
     ax.xaxis.get_major_locator().set_params(integer=True)
     ax.set_xlabel("iteration (0 = initial population)")
-    ax.set_ylabel("best fitness so far: J of eq (30) [-]")
+    ax.set_ylabel("best fitness so far: J of eq. (30) [-]")
     ax.set_title(f"start {starts_text(meta)}\n{budget_text(meta)}", fontsize=9)
     ax.grid(True, which="both", alpha=0.3)
     ax.legend(fontsize=8)
@@ -90,7 +90,7 @@ def draw_flock(ax, data_dir, algorithm=None):
     ax.set_yscale("log")
     ax.xaxis.get_major_locator().set_params(integer=True)
     ax.set_xlabel("iteration t")
-    ax.set_ylabel("fitness of each pigeon: J of eq (30) [-]")
+    ax.set_ylabel("fitness of each pigeon: J of eq. (30) [-]")
     ax.set_title(f"{NAMES.get(algo, algo)} flock, starts {starts_text(meta)}\n{budget_text(meta)}, first repeat",
                  fontsize=9)
     ax.grid(True, which="both", alpha=0.3)

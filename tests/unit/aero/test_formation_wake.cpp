@@ -89,7 +89,7 @@ TEST(FormationWake, InvariantUnderYawOfTheWholeFormation) {
 }
 
 TEST(FormationWake, WakesAddUp) {
-  // Eq 4 is linear in the upwash, so Delta C_L of two leaders is the sum of each alone.
+  // Eq. (4) is linear in the upwash, so Delta C_L of two leaders is the sum of each alone.
   const WakeModel model;
   const FormationMember lead = member_at({0.0, 0.0, 0.0});
   const FormationMember wing = member_at({-3.0, -1.0, 0.0});

@@ -1,5 +1,5 @@
 // Wake model physics: a direct vector Biot-Savart sum of discrete horseshoes, symmetry, limits,
-// eqs 4-5, the default optimum, and what each option changes.
+// eqs. (4), (5), the default optimum, and what each option changes.
 #include "upwash/aero/wake_model.hpp"
 
 #include <Eigen/Geometry>
@@ -281,7 +281,7 @@ TEST(WakeModel, CoefficientsFromUpwashFollowEqs4And5) {
   EXPECT_NEAR(c.delta_cl, expected_dcl, 1e-15);
   const double ar = follower.span_m * follower.span_m / follower.area_m2;
   EXPECT_NEAR(c.delta_cd, ((0.3 + expected_dcl) * (0.3 + expected_dcl) - 0.09) / (kPi * 0.95 * ar), 1e-15);
-  EXPECT_LT(c.delta_cd, 0.0);  // upwash saves drag in this reading of eq 4
+  EXPECT_LT(c.delta_cd, 0.0);  // upwash saves drag in this reading of eq. (4)
   EXPECT_THROW(model.coefficients_from_upwash(follower, vz.data(), 0), std::invalid_argument);
 }
 

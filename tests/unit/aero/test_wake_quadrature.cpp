@@ -1,5 +1,5 @@
 // The fast fixed-rule wake evaluation against a slow adaptive (tanh-sinh) evaluation of the printed
-// y_c integrals of eqs 2-3, written here independently of the library's theta substitution and pole
+// y_c integrals of eqs. (2), (3), written here independently of the library's theta substitution and pole
 // subtraction.
 //
 // Error measure: for each point, max over the three components |V_fast - V_ref| divided by
@@ -25,7 +25,7 @@ using upwash::aero::WakeOptions;
 
 constexpr double kPi = std::numbers::pi;
 
-// Eqs 2-3 with Biot-Savart signs (V_X = eq2x, V_Y = -eq3y, V_Z = eq3z - eq2z), strength
+// Eqs. (2), (3) with Biot-Savart signs (V_X = eq2x, V_Y = -eq3y, V_Z = eq3z - eq2z), strength
 // -dGamma/dy_c or Gamma(y_c), evaluated piecewise by tanh-sinh in y_c.
 class AdaptiveWakeReference {
  public:
@@ -209,7 +209,7 @@ TEST(WakeQuadrature, DeltaCdMatchesReference) {
   for (double x : {-1.0, -3.0, -5.0}) {
     for (double y : {0.0, 0.5, 0.85, 1.0, 1.5, 2.5}) {
       for (double z : {0.0, 0.01, 0.1, 0.5}) {
-        // Eqs 4-5 from the reference upwash at 21 stations spread tip to tip over the follower's span.
+        // Eqs. (4), (5) from the reference upwash at 21 stations spread tip to tip over the follower's span.
         double sum_dcl = 0.0;
         for (int i = 0; i < 21; ++i) {
           const double eta = (i / 20.0 - 0.5) * follower.span_m;

@@ -1,4 +1,4 @@
-// The Kalman filter over delayed differences (paper eqs 13-14) on known quadratics.
+// The Kalman filter over delayed differences (paper eqs. (13), (14)) on known quadratics.
 #include "upwash/esc/difference_kalman_filter.hpp"
 
 #include "test_support.hpp"

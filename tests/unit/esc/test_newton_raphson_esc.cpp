@@ -1,4 +1,4 @@
-// Newton-Raphson ESC (paper eqs 10-15) on quadratic bowls, and its Hessian guard.
+// Newton-Raphson ESC (paper eqs. (10), (11), (12), (13), (14), (15)) on quadratic bowls, and its Hessian guard.
 #include "test_support.hpp"
 #include "upwash/esc/difference_kalman_filter.hpp"
 
@@ -149,7 +149,7 @@ TEST(NewtonRaphsonEsc, EstimateIsTheFilterFedWithTheMeasuredSamples) {
   const Estimate e = seeker->estimate();
   EXPECT_EQ(e.state_size, 4);
   EXPECT_EQ(e.state, reference.state());
-  EXPECT_EQ(e.covariance, reference.covariance().diagonal());  // what J (eq 30) sums
+  EXPECT_EQ(e.covariance, reference.covariance().diagonal());  // what J (eq. (30)) sums
   EXPECT_TRUE((e.covariance.array() > 0.0).all());
   EXPECT_TRUE((e.covariance.array() < p.filter.p0).all());  // it learnt something
   // reset() returns the estimator to s0, P0.

@@ -1,5 +1,5 @@
 # Unit tests of common/optim: optimisers against random search, reproducibility across
-# thread counts, bounds, non-finite fitness, and the PIO/IPIO operators (eqs 26-29).
+# thread counts, bounds, non-finite fitness, and the PIO/IPIO operators (eqs. (26), (27), (28), (29)).
 upwash_add_test(upwash_optim_tests
   SOURCES
     test_support.hpp

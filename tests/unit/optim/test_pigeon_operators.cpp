@@ -1,5 +1,5 @@
-// The PIO/IPIO operators: eq 28's lambda sequence, the landmark operator's halving and
-// weighted centre (eq 27), eq 29's weight and the frame it is evaluated in.
+// The PIO/IPIO operators: eq. (28)'s lambda sequence, the landmark operator's halving and
+// weighted centre (eq. (27)), eq. (29)'s weight and the frame it is evaluated in.
 #include "test_support.hpp"
 #include "upwash/optim/pigeon_inspired.hpp"
 
@@ -90,7 +90,7 @@ TEST(LandmarkOperator, KeepsTheBetterHalfAndMovesItTowardsTheWeightedCentre) {
       kept_f.push_back(before.fitness[order[k]]);
     }
     const Point centre = landmark_centre(kept, kept_f);
-    // Eq 27b: x_new = x_old + rand (x_c - x_old), rand in [0, 1) per dimension.
+    // Eq. (27b): x_new = x_old + rand (x_c - x_old), rand in [0, 1) per dimension.
     for (std::size_t k = 0; k < kept.size(); ++k)
       for (std::size_t d = 0; d < 3; ++d) {
         const double step = centre[d] - kept[k][d];
@@ -115,7 +115,7 @@ TEST(LandmarkCentre, IsEq27WithWeightsOneOverFitness) {
   EXPECT_DOUBLE_EQ(c2[0], 0.5);
   // All non-finite: the plain mean.
   EXPECT_DOUBLE_EQ(landmark_centre({{0.0}, {3.0}}, {std::numeric_limits<double>::infinity(), std::nan("")})[0], 1.5);
-  // Non-positive fitness is shifted so the best pigeon dominates (eq 27's 1/fit limit as fit -> 0).
+  // Non-positive fitness is shifted so the best pigeon dominates (eq. (27)'s 1/fit limit as fit -> 0).
   const Point c3 = landmark_centre({{0.0}, {1.0}}, {-5.0, 5.0});
   EXPECT_NEAR(c3[0], 0.0, 1e-6);
   // Exactly zero fitness: the centre is (numerically) that pigeon.
@@ -161,7 +161,7 @@ TEST(Eq29Weight, LogisticAlternativeIsInHalfOne) {
   }
 }
 
-// Why the default weight is not the (0, 1) logistic: with it, eq 29 only contracts towards
+// Why the default weight is not the (0, 1) logistic: with it, eq. (29) only contracts towards
 // X_gbest and the flock cannot leave the region where it started. On a linear cost with its
 // minimum at a corner of the box, the logistic IPIO does worse than random search at equal
 // cost, the default does better.
@@ -181,7 +181,7 @@ TEST(Eq29Weight, DefaultExploresBeyondTheFlockTheLogisticDoesNot) {
   EXPECT_GT(by_logistic[10], by_random[10]);
 }
 
-// Eq 29 as printed mixes absolute positions (omega X, sigma X_gbest): its result depends
+// Eq. (29) as printed mixes absolute positions (omega X, sigma X_gbest): its result depends
 // on where the origin is. The default takes the origin at the pigeon's own X(t-1), which makes
 // IPIO invariant to translating the problem; in raw coordinates the flock is pulled to the origin.
 Result ipio_on_translated_problem(Eq29Frame frame, double shift) {

@@ -19,7 +19,7 @@ struct NamedOptimiser {
   std::shared_ptr<Optimiser> optimiser;
 };
 
-// The paper's four, the baseline, IPIO with the fully literal reading of eq 29 (raw
+// The paper's four, the baseline, IPIO with the fully literal reading of eq. (29) (raw
 // coordinates: weights e^{fit/mean} > 1 throw pigeons far outside the box, the strongest
 // test of the clamp) and IPIO with the logistic weight.
 std::vector<NamedOptimiser> optimisers_under_test() {

@@ -1,5 +1,5 @@
-// Continuous horseshoe-vortex wake of a lifting wing (paper eqs 1-3) and the
-// induced lift/drag coefficients of a follower in it (eqs 4-5).
+// Continuous horseshoe-vortex wake of a lifting wing (paper eqs. (1), (2), (3)) and the
+// induced lift/drag coefficients of a follower in it (eqs. (4), (5)).
 //
 // Frames (DESIGN.md section 4): body frame x forward, y left, z up, origin at
 // the midpoint of the generating aircraft's quarter-chord line. Wind axes: the
@@ -26,7 +26,7 @@ struct AircraftParams {
   double oswald = 0.95;                 ///< e0 [-]
 
   double aspect_ratio() const { return span_m * span_m / area_m2; }
-  /// Root circulation Gamma0 = 2 V S C_L / (b pi) [m^2/s] (eq 1).
+  /// Root circulation Gamma0 = 2 V S C_L / (b pi) [m^2/s] (eq. (1)).
   double root_circulation_m2ps() const;
   /// The aircraft's own induced drag coefficient C_L^2 / (pi e0 AR) [-].
   double own_induced_drag() const;
@@ -35,7 +35,7 @@ struct AircraftParams {
 /// How to read the printed equations; defaults are DESIGN.md section 5.
 struct WakeOptions {
   enum class Strength { TrailingDensity, LiteralGamma };  ///< -dGamma/dy_c (default) or Gamma(y_c) as printed
-  enum class Signs { BiotSavart, Printed };               ///< signs checked against a filament sum, or eqs 2-3 as printed
+  enum class Signs { BiotSavart, Printed };               ///< signs checked against a filament sum, or eqs. (2), (3) as printed
   enum class Axes { Wind, Body };                         ///< trailing filaments along velocity (default) or body x
   enum class Placement { TipToTip, Midpoints };           ///< N stations from tip to tip inclusive, or at N equal-segment midpoints
   enum class ClaUnit { PerDegree, PerRadian };
@@ -55,7 +55,7 @@ struct WakeOptions {
   Signs signs = Signs::BiotSavart;
   Axes axes = Axes::Wind;
   Placement placement = Placement::TipToTip;
-  double core_radius_b = 0.05;        ///< r_c in generator spans (eq 3 denominator only)
+  double core_radius_b = 0.05;        ///< r_c in generator spans (eq. (3) denominator only)
   double kappa = 1.0;                 ///< decay of wake strength [-]
   double mu = 1.6;                    ///< filament interaction coefficient [-]
   double lift_slope = 0.0489;         ///< C_Lalpha, in lift_slope_unit
@@ -84,7 +84,7 @@ const params::Table<WakeOptions>& wake_options_table();
 /// The aircraft's parameter table (a scenario's `aircraft:`, the lab's `--set`).
 const params::Table<AircraftParams>& aircraft_table();
 
-/// Induced coefficient changes of a follower (eqs 4-5).
+/// Induced coefficient changes of a follower (eqs. (4), (5)).
 struct InducedCoefficients {
   double delta_cl = 0.0;  ///< Delta C_L [-]
   double delta_cd = 0.0;  ///< Delta C_D [-] (negative = drag saved)
@@ -123,11 +123,11 @@ class WakeModel {
   /// Lateral offset [m] of station `index` (0 .. stations-1, from the right tip, y < 0, leftwards).
   double station_offset_m(const AircraftParams& follower, int index) const;
 
-  /// Eqs 4-5 from the wind-axis upwash V_Z [m/s] at each station (follower's own C_L, e0, AR).
+  /// Eqs. (4), (5) from the wind-axis upwash V_Z [m/s] at each station (follower's own C_L, e0, AR).
   InducedCoefficients coefficients_from_upwash(const AircraftParams& follower,
                                                const double* vz_mps, int count) const;
 
-  /// Eqs 4-5 from the station mean of V_Z [m/s] (eq 4 is linear in V_Z, so the mean is all it needs).
+  /// Eqs. (4), (5) from the station mean of V_Z [m/s] (eq. (4) is linear in V_Z, so the mean is all it needs).
   InducedCoefficients coefficients_from_mean_upwash(const AircraftParams& follower, double mean_vz_mps) const;
 
   /// Delta C_L, Delta C_D of a follower whose quarter-chord midpoint sits at p_rel_body_m in the

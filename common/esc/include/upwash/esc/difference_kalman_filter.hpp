@@ -1,9 +1,9 @@
-// The Kalman filter over delayed differences of the paper's section 3.2 (eqs 13-14), one template
+// The Kalman filter over delayed differences of the paper's section 3.2 (eqs. (13), (14)), one template
 // for both state layouts: [g1, g2, H11, H22] (Newton-Raphson ESC) and [g1, g2] (classic EKF ESC).
 //
-// State: constant in the deterministic sense (identity transition, eq 13) plus process noise Q.
+// State: constant in the deterministic sense (identity transition, eq. (13)) plus process noise Q.
 // Measurement at tick k: the last N delayed differences
-//   Delta f_{k,n} = f_k - f_{k-n} = row(d_n)^T s + v_n,  d_n = x_k - x_{k-n},  n = 1..N   (eq 14)
+//   Delta f_{k,n} = f_k - f_{k-n} = row(d_n)^T s + v_n,  d_n = x_k - x_{k-n},  n = 1..N   (eq. (14))
 // built from the measured positions (they include the dither and any tracking error).
 #pragma once
 
@@ -22,7 +22,7 @@ namespace upwash::esc {
 /// Sign: expanding f about the current point x_k,
 ///   f_{k-n} = f_k + g^T (x_{k-n} - x_k) + 1/2 (x_{k-n} - x_k)^T H (x_{k-n} - x_k)
 ///   =>  f_k - f_{k-n} = g^T d - 1/2 d^T H d,   d = x_k - x_{k-n}.
-/// The paper prints +1/2 in eqs (11) and (14); with that row the filter estimates -H and a Newton
+/// The paper prints +1/2 in eqs. (11), (14); with that row the filter estimates -H and a Newton
 /// step on a convex bowl walks uphill. We use -1/2 so the state holds +H.
 struct GradientHessianRegressor {
   static constexpr int size = 4;
@@ -100,9 +100,9 @@ class DifferenceKalmanFilter {
 
     const State s_before = s_;
     const Covariance p_before = P_;
-    P_ += config_.q_diag.asDiagonal();  // identity transition (eq 13)
+    P_ += config_.q_diag.asDiagonal();  // identity transition (eq. (13))
 
-    // R is diagonal, so processing the rows one at a time is exactly the batch update of eq (14)
+    // R is diagonal, so processing the rows one at a time is exactly the batch update of eq. (14)
     // and needs no matrix inverse. Joseph form keeps P symmetric positive semi-definite.
     bool corrected = false;
     for (std::size_t n = 1; n < held_; ++n) {

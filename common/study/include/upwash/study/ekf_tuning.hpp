@@ -74,7 +74,7 @@ struct TuningFitnessSettings {
 /// One start's part of a fitness evaluation.
 struct StartOutcome {
   Eigen::Vector2d start_b = Eigen::Vector2d::Zero();
-  double j = 0.0;              ///< eq (30) over the run
+  double j = 0.0;              ///< eq. (30) over the run
   bool converged = false;
   double t_converge_s = -1.0;  ///< -1 if it did not converge
   double final_error_b = 0.0;  ///< distance from the optimum at the end [spans]
