@@ -215,7 +215,7 @@ class ClockNode {
   std::vector<std::uint64_t> done_;
   std::vector<bool> seen_;
   std::vector<SteadyClock::time_point> heard_at_;  ///< when each participant's Progress last came
-  std::vector<bool> lost_;  ///< reported as silent already
+  std::vector<bool> lost_;                         ///< reported as silent already
   service::ServiceRuntime rt_;
   dds::Writer<dds::ClockTick> tick_writer_;
   dds::Writer<dds::RunControl> control_;

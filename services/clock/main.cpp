@@ -11,7 +11,8 @@ int main(int argc, char** argv) {
   cli.app()
       .add_option("--window", window,
                   "lockstep window W: tick k is published once the recorder has done k + 1 - W "
-                  "(1.." + std::to_string(upwash::clock::kMaxWindow) + "); results do not depend on it")
+                  "(1.." +
+                      std::to_string(upwash::clock::kMaxWindow) + "); results do not depend on it")
       ->capture_default_str();
   return cli.run(argc, argv, [&](const upwash::service::ServiceContext& ctx) {
     return upwash::clock::run_clock(ctx, shards, window);

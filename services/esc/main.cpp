@@ -7,5 +7,6 @@ int main(int argc, char** argv) {
                                   "EscCommands (and EscState for the record)");
   std::string id;
   cli.app().add_option("--id", id, "follower id from the scenario")->required();
-  return cli.run(argc, argv, [&](const upwash::service::ServiceContext& ctx) { return upwash::esc_service::run_esc(ctx, id); });
+  return cli.run(argc, argv,
+                 [&](const upwash::service::ServiceContext& ctx) { return upwash::esc_service::run_esc(ctx, id); });
 }

@@ -17,11 +17,10 @@ namespace {
 struct Options {
   std::string scenario_path;  // empty: the built-in paper-single scenario
   bool json = false;
-  std::string out_dir;        // optional: per-run time series for the figures
+  std::string out_dir;  // optional: per-run time series for the figures
   bool no_plot = false;
   std::string tuned_path;
 };
-
 
 /// Keeps every 10th tick of position, command and estimate, for the figures.
 class SeriesRecorder final : public sim::RunObserver {
@@ -46,9 +45,9 @@ class SeriesRecorder final : public sim::RunObserver {
     std::fprintf(f, "t,y,z,cmd_y,cmd_z,centre_y,centre_z,g1,g2,h11,h22,p11,p22,p33,p44\n");
     for (const Row& r : rows_) {
       const esc::Estimate& e = r.estimate;
-      std::fprintf(f, "%.6g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.8g,%.8g,%.8g,%.8g,%.8g,%.8g,%.8g,%.8g\n", r.t, r.y, r.z,
-                   r.command.x(), r.command.y(), e.centre_m.x(), e.centre_m.y(), e.state[0], e.state[1], e.state[2],
-                   e.state[3], e.covariance[0], e.covariance[1], e.covariance[2], e.covariance[3]);
+      std::fprintf(f, "%.6g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.8g,%.8g,%.8g,%.8g,%.8g,%.8g,%.8g,%.8g\n", r.t, r.y,
+                   r.z, r.command.x(), r.command.y(), e.centre_m.x(), e.centre_m.y(), e.state[0], e.state[1],
+                   e.state[2], e.state[3], e.covariance[0], e.covariance[1], e.covariance[2], e.covariance[3]);
     }
     std::fclose(f);
   }
@@ -94,7 +93,8 @@ nlohmann::json metrics_json(const sim::FollowerResult& r) {
 }
 
 int run(const Options& o) {
-  config::Scenario sc = o.scenario_path.empty() ? config::paper_single_scenario() : config::load_scenario(o.scenario_path);
+  config::Scenario sc =
+      o.scenario_path.empty() ? config::paper_single_scenario() : config::load_scenario(o.scenario_path);
   apply_tuned_file(sc, o.tuned_path);
   const double b = sc.leader.aircraft.span_m;
   const auto& starts = config::paper_starts_b();
@@ -135,8 +135,8 @@ int run(const Options& o) {
                     m.max_step_b, m.total_variation_b, r.result.drag_reduction_pct);
       table += line;
     }
-    std::snprintf(line, sizeof line, "  optimum (global search): (%.4f b, %.4f b)\n\n", entry["optimum_b"][0].get<double>(),
-                  entry["optimum_b"][1].get<double>());
+    std::snprintf(line, sizeof line, "  optimum (global search): (%.4f b, %.4f b)\n\n",
+                  entry["optimum_b"][0].get<double>(), entry["optimum_b"][1].get<double>());
     table += line;
     out["runs"].push_back(entry);
   }
@@ -148,8 +148,10 @@ int run(const Options& o) {
     }
     if (!o.no_plot) run_plot("plot_compare.py", {o.out_dir});
   }
-  if (o.json) std::printf("%s\n", out.dump().c_str());
-  else std::printf("%s", table.c_str());
+  if (o.json)
+    std::printf("%s\n", out.dump().c_str());
+  else
+    std::printf("%s", table.c_str());
   return 0;
 }
 

@@ -74,7 +74,8 @@ void run_lab_command(std::vector<std::string> args, const fs::path& log) {
   } catch (const CLI::ParseError& e) {
     throw std::runtime_error("figures: `" + line + "` refused: " + e.what());
   }
-  if (exit_code != 0) throw std::runtime_error("figures: `" + line + "` failed (exit code " + std::to_string(exit_code) + ")");
+  if (exit_code != 0)
+    throw std::runtime_error("figures: `" + line + "` failed (exit code " + std::to_string(exit_code) + ")");
 }
 
 /// Copies `from` to `to` if it exists (a figure is missing when matplotlib is); returns whether it did.
@@ -124,8 +125,8 @@ int run(const Options& o) {
   const fs::path tuned = out / "tuned.yaml";
   step("fig7: IPIO tuning on both starts", [&] {
     run_lab_command({"tune", "--algo", "ipio", "--repeats", repeats, "--seed", seed, "--population", population,
-                     "--iterations", iterations, "--threads", threads, "--data", (data / "tune_both").string(),
-                     "--out", tuned.string(), "--no-plot"},
+                     "--iterations", iterations, "--threads", threads, "--data", (data / "tune_both").string(), "--out",
+                     tuned.string(), "--no-plot"},
                     data / "tune_both.txt");
   });
   (run_plot("plot_tuning.py", {"fig7", (data / "tune_both").string(), (out / "fig7.png").string()}) ? written : missing)
@@ -138,10 +139,10 @@ int run(const Options& o) {
     std::replace(tag.begin(), tag.end(), ',', '_');
     const fs::path dir = data / ("tune_start_" + tag);
     step("fig8: GA, PSO, PIO, IPIO from (" + start + ")", [&] {
-      run_lab_command({"tune", "--compare", "--repeats", repeats, "--seed", seed, "--population", population,
-                       "--iterations", iterations, "--threads", threads, "--start", start, "--data", dir.string(),
-                       "--no-plot", "--no-check"},
-                      data / ("tune_start_" + tag + ".txt"));
+      run_lab_command(
+          {"tune", "--compare", "--repeats", repeats, "--seed", seed, "--population", population, "--iterations",
+           iterations, "--threads", threads, "--start", start, "--data", dir.string(), "--no-plot", "--no-check"},
+          data / ("tune_start_" + tag + ".txt"));
     });
     fig8_args.push_back(dir.string());
   }

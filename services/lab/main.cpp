@@ -7,7 +7,8 @@
 
 int main(int argc, char** argv) {
   CLI::App app{"upwash-lab: offline lab of the upwash formation-flight stack (wake model, ESC, simulation)"};
-  app.set_version_flag("--version", upwash::program::version_text("upwash-lab"), "print the version, DDS vendor and git revision");
+  app.set_version_flag("--version", upwash::program::version_text("upwash-lab"),
+                       "print the version, DDS vendor and git revision");
   app.require_subcommand(1);
   int exit_code = 0;
   upwash::lab::add_wake_command(app, exit_code);

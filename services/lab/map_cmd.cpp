@@ -44,7 +44,8 @@ int run(Options& o) {
       const Eigen::Vector3d p(x_m, y_b * b, z_b * b);
       const Eigen::Vector3d v = model.velocity_body(a, p);
       const aero::InducedCoefficients c = model.follower_coefficients(a, a, p);
-      std::fprintf(f, "%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g\n", y_b, z_b, v.x(), v.y(), v.z(), c.delta_cl, c.delta_cd);
+      std::fprintf(f, "%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g\n", y_b, z_b, v.x(), v.y(), v.z(), c.delta_cl,
+                   c.delta_cd);
     }
     progress.update(static_cast<double>(i + 1) / (ny + 1));
   }
@@ -55,7 +56,10 @@ int run(Options& o) {
   out["optimum"] = nlohmann::json::array();
   for (int side : {+1, -1}) {
     const sim::Optimum opt = sim::find_optimum(model, a, a, x_m, side);
-    out["optimum"].push_back({{"y_b", opt.y_m / b}, {"z_b", opt.z_m / b}, {"dCD", opt.delta_cd}, {"dCL", opt.delta_cl},
+    out["optimum"].push_back({{"y_b", opt.y_m / b},
+                              {"z_b", opt.z_m / b},
+                              {"dCD", opt.delta_cd},
+                              {"dCL", opt.delta_cl},
                               {"reduction_pct", opt.reduction_pct}});
   }
   std::FILE* jf = std::fopen((dir / "optimum.json").c_str(), "w");
@@ -73,9 +77,12 @@ int run(Options& o) {
 void add_map_command(CLI::App& app, int& exit_code) {
   auto o = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand(
-      "map", "dCL/dCD and wake-velocity maps over y, z at one x (CSV + PNG), and the optimum per side (JSON on stdout)");
-  cmd->add_option("--x", o->x_text, "longitudinal offset, metres or spans ('-3b'; write --x=-3b)")->capture_default_str();
-  cmd->add_option("--out", o->out_dir, "output folder for map.csv, optimum.json, map.png, velocity.png")->capture_default_str();
+      "map",
+      "dCL/dCD and wake-velocity maps over y, z at one x (CSV + PNG), and the optimum per side (JSON on stdout)");
+  cmd->add_option("--x", o->x_text, "longitudinal offset, metres or spans ('-3b'; write --x=-3b)")
+      ->capture_default_str();
+  cmd->add_option("--out", o->out_dir, "output folder for map.csv, optimum.json, map.png, velocity.png")
+      ->capture_default_str();
   cmd->add_option("--step", o->step_b, "grid step [spans]")->capture_default_str();
   cmd->add_flag("--no-plot", o->no_plot, "write the CSV only");
   o->model.add_option(*cmd);

@@ -11,7 +11,8 @@ namespace {
 template <class T>
 std::string key_list(const params::Table<T>& table) {
   std::vector<std::string> keys;
-  for (const auto& row : table.rows()) keys.push_back(row.key + (row.unit.empty() && !row.range.empty() ? "=" + row.range : ""));
+  for (const auto& row : table.rows())
+    keys.push_back(row.key + (row.unit.empty() && !row.range.empty() ? "=" + row.range : ""));
   return params::join(keys);
 }
 

@@ -33,7 +33,9 @@ struct Options {
 /// Keep one path point every this many ticks in --out (0.1 s at 1 kHz): enough for Fig. 12.
 constexpr int kPathEveryTicks = 100;
 
-nlohmann::json percentiles_json(const study::Percentiles& p) { return {{"p50", p.p50}, {"p90", p.p90}, {"max", p.max}}; }
+nlohmann::json percentiles_json(const study::Percentiles& p) {
+  return {{"p50", p.p50}, {"p90", p.p90}, {"max", p.max}};
+}
 
 nlohmann::json summary_json(const config::Scenario& sc, const Options& o, const study::MonteCarloResult& r) {
   const study::MonteCarloSummary& s = r.summary;
@@ -64,8 +66,9 @@ void write_out(const std::filesystem::path& dir, const nlohmann::json& summary, 
   std::FILE* runs = std::fopen((dir / "runs.csv").c_str(), "w");
   std::FILE* paths = std::fopen((dir / "paths.csv").c_str(), "w");
   if (!runs || !paths) throw std::runtime_error(dir.string() + ": cannot be written");
-  std::fprintf(runs, "run,follower,start_y_b,start_z_b,converged,t_converge_s,final_y_b,final_z_b,final_error_b,"
-                     "drag_reduction_pct,envelope_violation_ticks\n");
+  std::fprintf(runs,
+               "run,follower,start_y_b,start_z_b,converged,t_converge_s,final_y_b,final_z_b,final_error_b,"
+               "drag_reduction_pct,envelope_violation_ticks\n");
   std::fprintf(paths, "run,follower,t_s,y_b,z_b\n");
   for (const study::MonteCarloRun& run : r.runs)
     for (const study::MonteCarloFollower& f : run.followers) {
@@ -134,14 +137,16 @@ int run(const Options& o) {
   const study::MonteCarloSummary& m = result.summary;
   std::printf("montecarlo %s: %d runs, seed %llu, cost model %s\n", sc.name.c_str(), m.runs,
               static_cast<unsigned long long>(o.seed), o.cost_model.c_str());
-  std::printf("  starts: |y| uniform in [%.2f, %.2f] b, z uniform in [%.2f, %.2f] b, on each follower's side, at its x\n",
-              o.y_range_b[0], o.y_range_b[1], o.z_range_b[0], o.z_range_b[1]);
+  std::printf(
+      "  starts: |y| uniform in [%.2f, %.2f] b, z uniform in [%.2f, %.2f] b, on each follower's side, at its x\n",
+      o.y_range_b[0], o.y_range_b[1], o.z_range_b[0], o.z_range_b[1]);
   for (std::size_t i = 0; i < sc.followers.size(); ++i)
-    std::printf("  %-12s x = %.2f b, optimum (%.4f b, %.4f b)\n", sc.followers[i].id.c_str(), sc.followers[i].start_m.x() / b,
-                result.optima[i].y_m / b, result.optima[i].z_m / b);
+    std::printf("  %-12s x = %.2f b, optimum (%.4f b, %.4f b)\n", sc.followers[i].id.c_str(),
+                sc.followers[i].start_m.x() / b, result.optima[i].y_m / b, result.optima[i].z_m / b);
   std::printf("converged: %d of %d runs (%d of %d follower runs)\n", m.converged, m.runs, m.followers_converged,
               m.follower_runs);
-  std::printf("t_converge [s]: p50 %.2f, p90 %.2f, max %.2f\n", m.t_converge_s.p50, m.t_converge_s.p90, m.t_converge_s.max);
+  std::printf("t_converge [s]: p50 %.2f, p90 %.2f, max %.2f\n", m.t_converge_s.p50, m.t_converge_s.p90,
+              m.t_converge_s.max);
   std::printf("final distance from the optimum [b]: p50 %.4f, p90 %.4f, max %.4f\n", m.final_error_b.p50,
               m.final_error_b.p90, m.final_error_b.max);
   std::printf("envelope violations: %d runs\n", m.envelope_violations);
@@ -154,7 +159,8 @@ int run(const Options& o) {
 void add_montecarlo_command(CLI::App& app, int& exit_code) {
   auto o = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand(
-      "montecarlo", "Fig. 12: closed-loop NR-ESC runs of a formation from random follower starts; convergence and envelope");
+      "montecarlo",
+      "Fig. 12: closed-loop NR-ESC runs of a formation from random follower starts; convergence and envelope");
   cmd->add_option("--scenario", o->scenario_path, "formation scenario YAML")->capture_default_str();
   cmd->add_option("--runs", o->runs, "number of runs")->capture_default_str();
   cmd->add_option("--seed", o->seed, "seed of the random starts")->capture_default_str();

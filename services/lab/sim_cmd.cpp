@@ -27,7 +27,9 @@ int run(const Options& o) {
   Progress progress("sim " + sc.name);
   sim::RunOptions run_options;
   run_options.observer = &writer;
-  run_options.progress = [&](std::uint64_t k, std::uint64_t n) { progress.update(static_cast<double>(k) / static_cast<double>(n)); };
+  run_options.progress = [&](std::uint64_t k, std::uint64_t n) {
+    progress.update(static_cast<double>(k) / static_cast<double>(n));
+  };
   const sim::RunResult result = sim::run_scenario(sc, run_options);
   writer.close();
   sim::write_summary(dir, "in-process", {{"upwash-lab", static_cast<long>(getpid()), 0}}, sc, result);
@@ -42,7 +44,8 @@ void add_sim_command(CLI::App& app, int& exit_code) {
   auto o = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand("sim", "In-process closed-loop run of a scenario (one leader, any followers)");
   cmd->add_option("--scenario", o->scenario_path, "scenario YAML (deploy/scenarios/*.yaml)")->required();
-  cmd->add_option("--out", o->out_dir, "run folder: scenario.yaml, poses.csv, drag_samples.csv, esc_*.csv, summary.json")
+  cmd->add_option("--out", o->out_dir,
+                  "run folder: scenario.yaml, poses.csv, drag_samples.csv, esc_*.csv, summary.json")
       ->capture_default_str();
   cmd->add_flag("--no-plot", o->no_plot, "skip the trajectory figure");
   add_tuned_option(*cmd, o->tuned_path);

@@ -35,7 +35,7 @@ struct Options {
   std::string out_file;
   std::string data_dir;
   bool no_plot = false;
-  bool no_check = false;  // skip the full-wake-model re-run of the tuned result
+  bool no_check = false;          // skip the full-wake-model re-run of the tuned result
   double sensitivity_step = 0.0;  // decades; 0: no sensitivity
   double q_decades = 5.0;         // full width of the box per Q entry (the paper's 5 decades)
   double r_decades = 3.0;         // full width per R entry (the paper's 3 decades)
@@ -82,8 +82,8 @@ std::string format_list(const std::vector<double>& values, const char* format) {
 struct AlgorithmReport {
   study::TuningStudy study;
   study::NoiseCovariances tuned;
-  study::TuningEvaluation best_run;      // the tuned point, re-run on the study's cost model
-  study::TuningEvaluation wake_check;    // the same on the full wake model (if checked)
+  study::TuningEvaluation best_run;    // the tuned point, re-run on the study's cost model
+  study::TuningEvaluation wake_check;  // the same on the full wake model (if checked)
   bool have_wake_check = false;
   std::vector<int> at_bounds;
   study::Sensitivity sensitivity;
@@ -109,26 +109,27 @@ nlohmann::json report_json(const study::TuningProblem& problem, const AlgorithmR
   nlohmann::json bounds = nlohmann::json::array();
   for (std::size_t d = 0; d < r.at_bounds.size(); ++d)
     if (r.at_bounds[d] != 0) bounds.push_back(names[d] + (r.at_bounds[d] < 0 ? ":lower" : ":upper"));
-  nlohmann::json j{{"algorithm", r.study.algorithm},
-                   {"best_j", spread.best},
-                   {"median_j", spread.median},
-                   {"p25_j", spread.p25},
-                   {"p75_j", spread.p75},
-                   {"iqr_j", spread.iqr()},
-                   {"worst_j", spread.worst},
-                   {"final_j_per_repeat", r.study.final_fitness()},
-                   {"evaluations", r.study.evaluations()},
-                   {"wall_s", r.study.wall_s},
-                   {"evaluations_per_s", static_cast<double>(r.study.evaluations()) / r.study.wall_s},
-                   {"repeats", repeats},
-                   {"tuned", covariances_json(r.tuned)},
-                   {"tuned_log10", r.study.best().result.best_x},
-                   {"at_bounds", bounds},
-                   {"best_run", evaluation_json(r.best_run)},
-                   {"penalty_per_start", problem.penalty()},
-                   {"box_log10", {{"names", names}, {"lower", problem.space().bounds().lower},
-                                  {"upper", problem.space().bounds().upper}}},
-                   {"cost_model", std::string(study::to_string(problem.context().source()))}};
+  nlohmann::json j{
+      {"algorithm", r.study.algorithm},
+      {"best_j", spread.best},
+      {"median_j", spread.median},
+      {"p25_j", spread.p25},
+      {"p75_j", spread.p75},
+      {"iqr_j", spread.iqr()},
+      {"worst_j", spread.worst},
+      {"final_j_per_repeat", r.study.final_fitness()},
+      {"evaluations", r.study.evaluations()},
+      {"wall_s", r.study.wall_s},
+      {"evaluations_per_s", static_cast<double>(r.study.evaluations()) / r.study.wall_s},
+      {"repeats", repeats},
+      {"tuned", covariances_json(r.tuned)},
+      {"tuned_log10", r.study.best().result.best_x},
+      {"at_bounds", bounds},
+      {"best_run", evaluation_json(r.best_run)},
+      {"penalty_per_start", problem.penalty()},
+      {"box_log10",
+       {{"names", names}, {"lower", problem.space().bounds().lower}, {"upper", problem.space().bounds().upper}}},
+      {"cost_model", std::string(study::to_string(problem.context().source()))}};
   j["lower_corner"] = evaluation_json(corner.lower);
   if (r.have_wake_check) j["wake_model_check"] = evaluation_json(r.wake_check);
   if (r.have_sensitivity) {
@@ -197,11 +198,12 @@ std::string tuned_text(const study::TuningProblem& problem, const AlgorithmRepor
   out << line;
   if (!lower.empty()) out << "    at the lower bound:" << lower << "\n";
   if (!upper.empty()) out << "    at the upper bound:" << upper << "\n";
-  std::snprintf(line, sizeof line,
-                "  the box's lower corner (every Q and R at its smallest) has fitness %.5g: the tuned result is %+.2f %% %s\n",
-                corner.lower.fitness, 100.0 * (r.best_run.fitness / corner.lower.fitness - 1.0),
-                r.best_run.fitness < corner.lower.fitness ? "below it (better than the corner)"
-                                                          : "above it (the corner is at least as good)");
+  std::snprintf(
+      line, sizeof line,
+      "  the box's lower corner (every Q and R at its smallest) has fitness %.5g: the tuned result is %+.2f %% %s\n",
+      corner.lower.fitness, 100.0 * (r.best_run.fitness / corner.lower.fitness - 1.0),
+      r.best_run.fitness < corner.lower.fitness ? "below it (better than the corner)"
+                                                : "above it (the corner is at least as good)");
   out << line;
   out << "  " << study::to_string(problem.context().source()) << " cost model:\n" << describe_evaluation(r.best_run);
   if (r.have_wake_check) {
@@ -222,7 +224,8 @@ std::string tuned_text(const study::TuningProblem& problem, const AlgorithmRepor
 }
 
 int run(const Options& o) {
-  config::Scenario sc = o.scenario_path.empty() ? config::paper_single_scenario() : config::load_scenario(o.scenario_path);
+  config::Scenario sc =
+      o.scenario_path.empty() ? config::paper_single_scenario() : config::load_scenario(o.scenario_path);
   if (o.repeats < 1) throw std::invalid_argument("--repeats must be >= 1");
   if (o.population < 2) throw std::invalid_argument("--population must be >= 2");
   if (o.iterations < 1) throw std::invalid_argument("--iterations must be >= 1");
@@ -234,8 +237,10 @@ int run(const Options& o) {
     for (const std::string& s : o.starts) fitness.starts_b.push_back(parse_start(s));
   }
   const study::CostSource source = study::parse_cost_source(o.cost_model);
-  if (!(o.q_decades > 0.0) || !(o.r_decades > 0.0)) throw std::invalid_argument("--q-decades and --r-decades must be > 0");
-  study::TuningSpace space = study::TuningSpace::centred_on(sc.followers.at(0).controller.params<esc::NewtonRaphsonParams>());
+  if (!(o.q_decades > 0.0) || !(o.r_decades > 0.0))
+    throw std::invalid_argument("--q-decades and --r-decades must be > 0");
+  study::TuningSpace space =
+      study::TuningSpace::centred_on(sc.followers.at(0).controller.params<esc::NewtonRaphsonParams>());
   space.q_half_width_decades = 0.5 * o.q_decades;
   space.r_half_width_decades = 0.5 * o.r_decades;
   const study::TuningProblem problem(sc, source, space, fitness);
@@ -286,8 +291,8 @@ int run(const Options& o) {
   if (!o.out_file.empty()) {
     const AlgorithmReport& r = reports[overall];
     std::ostringstream comment;
-    comment << "upwash-lab tune: " << r.study.algorithm << ", best of " << o.repeats << " repeats (seed " << r.study.best().seed
-            << "), population " << o.population << ", " << o.iterations << " iterations\n"
+    comment << "upwash-lab tune: " << r.study.algorithm << ", best of " << o.repeats << " repeats (seed "
+            << r.study.best().seed << "), population " << o.population << ", " << o.iterations << " iterations\n"
             << "fitness " << r.study.best().result.best_f << " (J of eq. (30) over " << fitness.starts_b.size()
             << " starts + penalties), scenario " << sc.name << "\n"
             << "paste under a follower's `nr:` key, or pass with `upwash-lab sim|compare --tuned FILE`";
@@ -299,9 +304,14 @@ int run(const Options& o) {
     if (jf) {
       nlohmann::json starts = nlohmann::json::array();
       for (const Eigen::Vector2d& s : fitness.starts_b) starts.push_back({s.x(), s.y()});
-      std::fprintf(jf, "%s\n", nlohmann::json{{"starts_b", starts}, {"population", o.population},
-                                              {"iterations", o.iterations}, {"repeats", o.repeats},
-                                              {"algorithms", by_algorithm}}.dump(1).c_str());
+      std::fprintf(jf, "%s\n",
+                   nlohmann::json{{"starts_b", starts},
+                                  {"population", o.population},
+                                  {"iterations", o.iterations},
+                                  {"repeats", o.repeats},
+                                  {"algorithms", by_algorithm}}
+                       .dump(1)
+                       .c_str());
       std::fclose(jf);
     }
     if (!o.no_plot) run_plot("plot_tuning.py", {"data", o.data_dir});
@@ -317,20 +327,21 @@ int run(const Options& o) {
     std::snprintf(line, sizeof line, "%s(%.2f b, %.2f b)", starts_text.empty() ? "" : ", ", s.x(), s.y());
     starts_text += line;
   }
-  std::printf("fitness: J of eq. (30), weights (100, 100, 1, 1), summed over the starts %s;\n"
-              "         + %.4g per start that does not converge; cost model: %s\n"
-              "box: %zu log10 exponents, Q entries %.3g decades wide, R entries %.3g, centred on Q = diag(%.3g, %.3g, "
-              "%.3g, %.3g), R = %.3g\n",
-              starts_text.c_str(), problem.penalty(), std::string(study::to_string(source)).c_str(),
-              problem.space().dimensions(), o.q_decades, o.r_decades, std::pow(10.0, space.q_centre_log10[0]),
-              std::pow(10.0, space.q_centre_log10[1]), std::pow(10.0, space.q_centre_log10[2]),
-              std::pow(10.0, space.q_centre_log10[3]), std::pow(10.0, space.r_centre_log10));
+  std::printf(
+      "fitness: J of eq. (30), weights (100, 100, 1, 1), summed over the starts %s;\n"
+      "         + %.4g per start that does not converge; cost model: %s\n"
+      "box: %zu log10 exponents, Q entries %.3g decades wide, R entries %.3g, centred on Q = diag(%.3g, %.3g, "
+      "%.3g, %.3g), R = %.3g\n",
+      starts_text.c_str(), problem.penalty(), std::string(study::to_string(source)).c_str(),
+      problem.space().dimensions(), o.q_decades, o.r_decades, std::pow(10.0, space.q_centre_log10[0]),
+      std::pow(10.0, space.q_centre_log10[1]), std::pow(10.0, space.q_centre_log10[2]),
+      std::pow(10.0, space.q_centre_log10[3]), std::pow(10.0, space.r_centre_log10));
   std::printf("protocol: population %d, %d iterations, %d repeat(s) (seeds %llu..%llu)\n\n", o.population, o.iterations,
               o.repeats, static_cast<unsigned long long>(o.seed),
               static_cast<unsigned long long>(o.seed + static_cast<std::uint64_t>(o.repeats) - 1));
   if (o.compare) {
-    std::printf("%-9s %12s %12s %12s %12s %12s %8s %9s\n", "algorithm", "best J", "median J", "p25 J", "p75 J", "worst J",
-                "evals", "wall [s]");
+    std::printf("%-9s %12s %12s %12s %12s %12s %8s %9s\n", "algorithm", "best J", "median J", "p25 J", "p75 J",
+                "worst J", "evals", "wall [s]");
     for (const AlgorithmReport& r : reports) {
       const study::Spread s = study::spread_of(r.study.final_fitness());
       std::printf("%-9s %12.5g %12.5g %12.5g %12.5g %12.5g %8ld %9.1f\n", r.study.algorithm.c_str(), s.best, s.median,
@@ -375,9 +386,11 @@ void add_tune_command(CLI::App& app, int& exit_code) {
       "tune", "Tune the NR-ESC's EKF Q and R (paper section 5.2, Table 1) with GA, PSO, PIO or IPIO on J of eq. (30)");
   cmd->add_option("--algo", o->algorithm, "ga, pso, pio or ipio")->capture_default_str();
   cmd->add_flag("--compare", o->compare, "run all four algorithms with the same protocol and print one table");
-  cmd->add_option("--repeats", o->repeats, "independent runs per algorithm (seeds SEED, SEED+1, ...)")->capture_default_str();
+  cmd->add_option("--repeats", o->repeats, "independent runs per algorithm (seeds SEED, SEED+1, ...)")
+      ->capture_default_str();
   cmd->add_option("--seed", o->seed, "seed of the first repeat")->capture_default_str();
-  cmd->add_option("--scenario", o->scenario_path, "scenario YAML whose first follower is tuned (default: paper-single)");
+  cmd->add_option("--scenario", o->scenario_path,
+                  "scenario YAML whose first follower is tuned (default: paper-single)");
   cmd->add_option("--threads", o->threads, "fitness-evaluation threads (0 = all cores)")->capture_default_str();
   cmd->add_option("--population", o->population, "individuals per generation (Table 1: 32)")->capture_default_str();
   cmd->add_option("--iterations", o->iterations, "iterations after the initial population (Table 1: 15)")
@@ -390,7 +403,8 @@ void add_tune_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--model", o->cost_model, "Delta C_D source of the runs: table (fast) or wake (full model)")
       ->capture_default_str();
   cmd->add_flag("--json", o->json, "print one JSON object instead of the tables");
-  cmd->add_option("--out", o->out_file, "write the tuned Q and R (YAML: q_diag, r_diag) for --tuned or a scenario's nr:");
+  cmd->add_option("--out", o->out_file,
+                  "write the tuned Q and R (YAML: q_diag, r_diag) for --tuned or a scenario's nr:");
   cmd->add_option("--data", o->data_dir, "write history.csv, flock.csv, tune.json and figures to this folder");
   cmd->add_flag("--no-plot", o->no_plot, "with --data: skip the figures");
   cmd->add_flag("--no-check", o->no_check, "skip re-running the tuned Q and R on the full wake model");

@@ -123,12 +123,13 @@ class ProgressLine {
 };
 
 void print_summary_table(const nlohmann::json& summary) {
-  std::printf("%-12s %-9s %9s %26s %10s\n", "follower", "converged", "t_conv[s]", "final offset (x,y,z) [b]", "saved [%]");
+  std::printf("%-12s %-9s %9s %26s %10s\n", "follower", "converged", "t_conv[s]", "final offset (x,y,z) [b]",
+              "saved [%]");
   for (const auto& [id, f] : summary["followers"].items()) {
     const auto& off = f["final_offset_b"];
-    std::printf("%-12s %-9s %9.2f   (%6.2f, %6.3f, %6.3f) %10.1f\n", id.c_str(), f["converged"].get<bool>() ? "yes" : "no",
-                f["t_converge_s"].get<double>(), off[0].get<double>(), off[1].get<double>(), off[2].get<double>(),
-                f["drag_reduction_pct"].get<double>());
+    std::printf("%-12s %-9s %9.2f   (%6.2f, %6.3f, %6.3f) %10.1f\n", id.c_str(),
+                f["converged"].get<bool>() ? "yes" : "no", f["t_converge_s"].get<double>(), off[0].get<double>(),
+                off[1].get<double>(), off[2].get<double>(), f["drag_reduction_pct"].get<double>());
   }
 }
 
@@ -206,7 +207,8 @@ void select_dds_profile(const std::string& profile) {
   } else if (!profile.empty()) {
     setenv(variable.c_str(), dds::vendor_profile_value(std::filesystem::absolute(profile).string()).c_str(), 1);
   } else if (std::getenv(variable.c_str()) == nullptr) {
-    const std::filesystem::path shipped = program::data_path("dds/" + std::string(dds::vendor_name()) + "-loopback.xml");
+    const std::filesystem::path shipped =
+        program::data_path("dds/" + std::string(dds::vendor_name()) + "-loopback.xml");
     setenv(variable.c_str(), dds::vendor_profile_value(shipped.string()).c_str(), 1);
   }
 }
@@ -225,7 +227,8 @@ void check_plan(const std::vector<ChildProcess>& children, const LaunchOptions& 
   }
   for (const ChildProcess& c : children)
     if (access(c.argv[0].c_str(), X_OK) != 0)
-      throw std::runtime_error(c.argv[0] + ": not found (not built with UPWASH_BUILD_DDS, or an incomplete installation?)");
+      throw std::runtime_error(c.argv[0] +
+                               ": not found (not built with UPWASH_BUILD_DDS, or an incomplete installation?)");
 }
 
 /// How long the run may take: the user's --timeout, else from the scenario's length.
@@ -235,8 +238,7 @@ double run_timeout_s(const config::Scenario& sc, const LaunchOptions& o) {
 }
 
 /// Starts every child whose delay has passed; the clock's stdout goes to `clock_stdout`.
-void start_due(std::vector<ChildProcess>& children, const std::filesystem::path& logs, int clock_stdout,
-               double now_s) {
+void start_due(std::vector<ChildProcess>& children, const std::filesystem::path& logs, int clock_stdout, double now_s) {
   for (ChildProcess& c : children)
     if (c.pid < 0 && now_s >= c.start_delay_s)
       start(c, logs / log_name(c.name), c.program == service::Program::clock ? clock_stdout : -1);
@@ -319,8 +321,8 @@ std::vector<ChildProcess> plan_processes(const config::Scenario& sc, const Launc
   std::vector<ChildProcess> plan;
   for (service::ProcessSpec& p : service::process_table(sc, o.shards)) {
     ChildProcess c;
-    c.argv = {(bin / service::executable_name(p.program)).string(),
-              "--scenario", o.scenario_path, "--domain", std::to_string(o.domain_id)};
+    c.argv = {(bin / service::executable_name(p.program)).string(), "--scenario", o.scenario_path, "--domain",
+              std::to_string(o.domain_id)};
     c.argv.insert(c.argv.end(), p.arguments.begin(), p.arguments.end());
     if (p.program == service::Program::recorder) c.argv.insert(c.argv.end(), {"--out", o.out_dir.string()});
     if (auto it = o.faults.find(p.name); it != o.faults.end()) c.argv.insert(c.argv.end(), {"--fault", it->second});

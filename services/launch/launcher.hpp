@@ -17,24 +17,24 @@ namespace upwash::launch {
 struct LaunchOptions {
   std::string scenario_path;
   std::filesystem::path out_dir;
-  int domain_id = -1;                 ///< -1: derived from the launcher's pid (a domain of its own)
-  int shards = 1;                     ///< wake-field service instances
-  std::filesystem::path bin_dir;      ///< folder holding the upwash-* programs; "": this program's
-  std::string profile;                ///< vendor XML profile; "" = the shipped loopback one; "none" = vendor defaults
-  double timeout_s = 0.0;             ///< 0: derived from the scenario
-  bool reverse_order = false;         ///< start the clock first and the recorder last (tests)
-  std::map<std::string, double> late_s;        ///< process name -> start delay [s] (tests)
-  std::map<std::string, std::string> faults;   ///< uav/ID -> --fault value (tests)
+  int domain_id = -1;             ///< -1: derived from the launcher's pid (a domain of its own)
+  int shards = 1;                 ///< wake-field service instances
+  std::filesystem::path bin_dir;  ///< folder holding the upwash-* programs; "": this program's
+  std::string profile;            ///< vendor XML profile; "" = the shipped loopback one; "none" = vendor defaults
+  double timeout_s = 0.0;         ///< 0: derived from the scenario
+  bool reverse_order = false;     ///< start the clock first and the recorder last (tests)
+  std::map<std::string, double> late_s;       ///< process name -> start delay [s] (tests)
+  std::map<std::string, std::string> faults;  ///< uav/ID -> --fault value (tests)
 };
 
 /// One process of the run.
 struct ChildProcess {
-  std::string name;                 ///< e.g. "uav/follower1"
+  std::string name;  ///< e.g. "uav/follower1"
   service::Program program = service::Program::recorder;
   std::vector<std::string> argv;
   double start_delay_s = 0.0;
   pid_t pid = -1;
-  int exit_code = -1;               ///< exit status, or 128 + signal
+  int exit_code = -1;  ///< exit status, or 128 + signal
   bool finished = false;
 };
 

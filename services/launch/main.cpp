@@ -12,9 +12,11 @@ int main(int argc, char** argv) {
   upwash::launch::LaunchOptions o;
   std::string out;
   std::vector<std::string> late, faults;
-  CLI::App app{"upwash-launch: start one process per UAV, per ESC, the wake-field service, the clock and the "
-               "recorder for a scenario; wait for the run; stop them; write the run folder"};
-  app.set_version_flag("--version", upwash::program::version_text("upwash-launch"), "print the version, DDS vendor and git revision");
+  CLI::App app{
+      "upwash-launch: start one process per UAV, per ESC, the wake-field service, the clock and the "
+      "recorder for a scenario; wait for the run; stop them; write the run folder"};
+  app.set_version_flag("--version", upwash::program::version_text("upwash-launch"),
+                       "print the version, DDS vendor and git revision");
   app.add_option("--scenario", o.scenario_path, "scenario YAML (deploy/scenarios/*.yaml)")->required();
   app.add_option("--out", out, "run folder to write")->required();
   app.add_option("--domain", o.domain_id, "DDS domain id 0..232 (default: derived from the launcher's pid)");
@@ -26,7 +28,8 @@ int main(int argc, char** argv) {
   app.add_option("--timeout", o.timeout_s, "give up after this many seconds (default: from the scenario)");
   app.add_flag("--reverse-order", o.reverse_order, "start the processes in reverse order (tests)");
   app.add_option("--late", late, "NAME=SECONDS: start that process late, e.g. uav/follower1=1.5 (tests)");
-  app.add_option("--fault", faults, "uav/ID=FAULT: pass --fault FAULT to that aircraft (tests: garbage, crash-at=TICK)");
+  app.add_option("--fault", faults,
+                 "uav/ID=FAULT: pass --fault FAULT to that aircraft (tests: garbage, crash-at=TICK)");
   try {
     app.parse(argc, argv);
     o.out_dir = out;

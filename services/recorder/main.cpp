@@ -8,7 +8,6 @@ int main(int argc, char** argv) {
                                   "drag_replies.csv, aircraft.csv, summary.json) when it stops");
   std::string out;
   cli.app().add_option("--out", out, "run folder to write (created)")->required();
-  return cli.run(argc, argv, [&](const upwash::service::ServiceContext& ctx) {
-    return upwash::recorder::run_recorder(ctx, out);
-  });
+  return cli.run(argc, argv,
+                 [&](const upwash::service::ServiceContext& ctx) { return upwash::recorder::run_recorder(ctx, out); });
 }

@@ -129,7 +129,8 @@ class RecorderNode {
   void on_info(const dds::AircraftInfo& a) {
     const int m = index_.find(a.id);
     if (m < 0) return rt_.invalid().drop(Invalid::unknown_id, dds::Topic::AircraftInfo, [&] { return a.id; });
-    if (!service::finite(a)) return rt_.invalid().drop(Invalid::non_finite, dds::Topic::AircraftInfo, [&] { return a.id; });
+    if (!service::finite(a))
+      return rt_.invalid().drop(Invalid::non_finite, dds::Topic::AircraftInfo, [&] { return a.id; });
     infos_held_[static_cast<std::size_t>(m)] = a;
   }
 
@@ -179,7 +180,8 @@ class RecorderNode {
     if (f < 0) return rt_.invalid().drop(Invalid::unknown_id, topic, detail);
     if (!service::finite(msg)) return rt_.invalid().drop(Invalid::non_finite, topic, detail);
     const bool is_command = topic == dds::Topic::EscCommand;
-    if (is_command && tick == 0) return rt_.invalid().drop(Invalid::past_tick, topic, detail);  // commands start at tick 1
+    if (is_command && tick == 0)
+      return rt_.invalid().drop(Invalid::past_tick, topic, detail);  // commands start at tick 1
     const std::uint64_t slot_tick = is_command ? tick - 1 : tick;
     // A follower resends a request whose reply is slow, and each copy is answered: keep the first.
     const bool is_reply = topic == dds::Topic::DragReply;
@@ -285,7 +287,7 @@ class RecorderNode {
       }
       if (ft.has_sample && ft.has_command && ft.has_state)
         tally_.add(i, k, sample_records_[i].relative_m, ft.sample.delta_cd_true, command_records_[i].command_m,
-                     state_records_[i].estimate.covariance);
+                   state_records_[i].estimate.covariance);
       ft.has_sample = ft.has_reply = ft.has_command = ft.has_state = false;
     }
     emitted_ = k + 1;
@@ -299,7 +301,9 @@ class RecorderNode {
     std::vector<sim::AircraftRecord> aircraft;
     for (const auto& info : infos_held_)
       if (info)
-        aircraft.push_back({info->id, info->role == dds::AircraftRole::leader, info->leader_id,
+        aircraft.push_back({info->id,
+                            info->role == dds::AircraftRole::leader,
+                            info->leader_id,
                             {.speed_mps = info->speed_mps,
                              .alpha_rad = info->alpha_rad,
                              .lift_coefficient = info->lift_coefficient,

@@ -97,7 +97,8 @@ class AircraftLink {
   [[nodiscard]] const TickIntake& ticks() const noexcept { return ticks_; }
 
   /// Injects the faults due at `tick`, then publishes the aircraft's pose at it.
-  void publish_pose(std::uint64_t tick, double t_s, const aero::AircraftPose& pose, const Eigen::Vector3d& velocity_mps) {
+  void publish_pose(std::uint64_t tick, double t_s, const aero::AircraftPose& pose,
+                    const Eigen::Vector3d& velocity_mps) {
     faults_.before_pose(tick, t_s);
     pose_.tick = tick;
     pose_.t_s = t_s;
@@ -157,7 +158,8 @@ class FollowerNode {
         wall_(sc_.clock == config::ClockMode::Wall),
         path_(sim::make_leader_path(sc_.leader)),
         aircraft_(sim::make_follower(sc_, spec_, *path_)),
-        link_(ctx, spec_.id, aircraft_info(spec_.id, dds::AircraftRole::follower, sc_.leader.id, spec_.aircraft), fault),
+        link_(ctx, spec_.id, aircraft_info(spec_.id, dds::AircraftRole::follower, sc_.leader.id, spec_.aircraft),
+              fault),
         requests_(link_.runtime().participant()),
         samples_(link_.runtime().participant(), dds::EndpointOptions{service::follower_partition(spec_.id)}),
         commands_(link_.runtime().participant(), dds::EndpointOptions{service::follower_partition(spec_.id)}),
@@ -178,8 +180,8 @@ class FollowerNode {
     if (!rt.announce_ready()) return rt.exit_code();
     rt.run([this] { return step(); }, [this] { return deadline(); });
     if (late_ticks_ > 0)
-      std::fprintf(stderr, "%s: %llu ticks without a drag reply in time or skipped to catch up (no sample)\n", rt.who().c_str(),
-                   static_cast<unsigned long long>(late_ticks_));
+      std::fprintf(stderr, "%s: %llu ticks without a drag reply in time or skipped to catch up (no sample)\n",
+                   rt.who().c_str(), static_cast<unsigned long long>(late_ticks_));
     return rt.exit_code();
   }
 
@@ -292,7 +294,8 @@ class FollowerNode {
     current_ = k;
     next_ = k + 1;
     resend_at_ = now + kRequestResend;
-    reply_deadline_ = now + std::chrono::duration_cast<SteadyClock::duration>(std::chrono::duration<double>(sc_.dt_s / 2));
+    reply_deadline_ =
+        now + std::chrono::duration_cast<SteadyClock::duration>(std::chrono::duration<double>(sc_.dt_s / 2));
   }
 
   /// Steps the aircraft to tick k with the command it holds and publishes Pose(k); returns the pose.
@@ -338,8 +341,8 @@ class FollowerNode {
   std::uint64_t next_ = 0;     ///< the next tick to begin
   std::uint64_t current_ = 0;  ///< the tick begun last
   bool awaiting_reply_ = false;
-  bool command_for_next_ = false;        ///< lockstep: EscCommand(next_) is held in latest_command_m_
-  Eigen::Vector2d latest_command_m_;     ///< (y, z) to fly to; the start offset before the first command
+  bool command_for_next_ = false;     ///< lockstep: EscCommand(next_) is held in latest_command_m_
+  Eigen::Vector2d latest_command_m_;  ///< (y, z) to fly to; the start offset before the first command
   std::uint64_t latest_command_tick_ = 0;
   std::uint64_t next_request_id_ = 1;
   dds::DragRequest request_;  ///< the outstanding request (resent as is)

@@ -90,12 +90,12 @@ class WakeNode {
         : member(member_index), writer(participant, dds::EndpointOptions{dds::reply_partition(id)}) {
       reply.follower_id = id;
     }
-    std::size_t member;                 ///< index in members_
-    dds::Writer<dds::DragReply> writer; ///< in the follower's reply partition
-    std::uint64_t next_tick = 0;        ///< lowest tick not answered yet
-    bool pending = false;               ///< `request` waits for poses
+    std::size_t member;                  ///< index in members_
+    dds::Writer<dds::DragReply> writer;  ///< in the follower's reply partition
+    std::uint64_t next_tick = 0;         ///< lowest tick not answered yet
+    bool pending = false;                ///< `request` waits for poses
     dds::DragRequest request;
-    dds::DragReply reply;               ///< the last answer, for repeated requests
+    dds::DragReply reply;  ///< the last answer, for repeated requests
   };
   struct PoseSlot {
     std::uint64_t tick = kNoTick;
@@ -148,7 +148,8 @@ class WakeNode {
     } else {
       if (p.tick < low) return rt_.invalid().drop(Invalid::past_tick, dds::Topic::Pose, detail);
       if (p.tick >= low + kPoseRing) return rt_.invalid().drop(Invalid::future_tick, dds::Topic::Pose, detail);
-      if (s.tick == p.tick) return rt_.invalid().drop(Invalid::past_tick, dds::Topic::Pose, detail);  // a second Pose(k)
+      if (s.tick == p.tick)
+        return rt_.invalid().drop(Invalid::past_tick, dds::Topic::Pose, detail);  // a second Pose(k)
     }
     s.tick = p.tick;
     s.pose = service::from_message(p);

@@ -210,7 +210,8 @@ Eigen::Vector3d WakeModel::line_velocity(const StationLine& line, double y_wind_
     const Lanes q = (r * d).inverse();  // one division gives 1/r = q d and 1/d = q r
     const Lanes inv_r = q * d;
     const Lanes inv_d = q * r;
-    const Lanes w_h_minus_k = Eigen::Map<const Lanes>(level.weight_strength.data() + n) * (1.0 - line.x * inv_r) - w * k_re;
+    const Lanes w_h_minus_k =
+        Eigen::Map<const Lanes>(level.weight_strength.data() + n) * (1.0 - line.x * inv_r) - w * k_re;
     sum_re += (w_h_minus_k * dy - w * k_im_c) * inv_d;
     sum_im += (w_h_minus_k * line.c + w * k_im * dy) * inv_d;
     sum_bound += Eigen::Map<const Lanes>(level.weight_bound_strength.data() + n) * dy * inv_r;
@@ -255,8 +256,7 @@ std::vector<double> WakeModel::station_offsets_m(const AircraftParams& follower)
   return offsets;
 }
 
-InducedCoefficients WakeModel::coefficients_from_mean_upwash(const AircraftParams& follower,
-                                                             double mean_vz_mps) const {
+InducedCoefficients WakeModel::coefficients_from_mean_upwash(const AircraftParams& follower, double mean_vz_mps) const {
   // Eq. (4) with one lift slope for every station: Delta C_L = C_Lalpha * mean(-V_Z,i / V).
   InducedCoefficients result;
   result.delta_cl = options_.lift_slope_per_rad() * (-mean_vz_mps / follower.speed_mps);

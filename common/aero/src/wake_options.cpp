@@ -13,16 +13,16 @@ namespace {
 using params::Bound;
 using R = params::Rows<WakeOptions>;
 
-constexpr std::array<params::Word<WakeOptions::Strength>, 2> kStrengthWords{{
-    {"trailing", WakeOptions::Strength::TrailingDensity}, {"literal", WakeOptions::Strength::LiteralGamma}}};
-constexpr std::array<params::Word<WakeOptions::Signs>, 2> kSignsWords{{
-    {"biot-savart", WakeOptions::Signs::BiotSavart}, {"printed", WakeOptions::Signs::Printed}}};
-constexpr std::array<params::Word<WakeOptions::Axes>, 2> kAxesWords{{
-    {"wind", WakeOptions::Axes::Wind}, {"body", WakeOptions::Axes::Body}}};
-constexpr std::array<params::Word<WakeOptions::Placement>, 2> kPlacementWords{{
-    {"tip-to-tip", WakeOptions::Placement::TipToTip}, {"midpoints", WakeOptions::Placement::Midpoints}}};
-constexpr std::array<params::Word<WakeOptions::ClaUnit>, 2> kClaUnitWords{{
-    {"deg", WakeOptions::ClaUnit::PerDegree}, {"rad", WakeOptions::ClaUnit::PerRadian}}};
+constexpr std::array<params::Word<WakeOptions::Strength>, 2> kStrengthWords{
+    {{"trailing", WakeOptions::Strength::TrailingDensity}, {"literal", WakeOptions::Strength::LiteralGamma}}};
+constexpr std::array<params::Word<WakeOptions::Signs>, 2> kSignsWords{
+    {{"biot-savart", WakeOptions::Signs::BiotSavart}, {"printed", WakeOptions::Signs::Printed}}};
+constexpr std::array<params::Word<WakeOptions::Axes>, 2> kAxesWords{
+    {{"wind", WakeOptions::Axes::Wind}, {"body", WakeOptions::Axes::Body}}};
+constexpr std::array<params::Word<WakeOptions::Placement>, 2> kPlacementWords{
+    {{"tip-to-tip", WakeOptions::Placement::TipToTip}, {"midpoints", WakeOptions::Placement::Midpoints}}};
+constexpr std::array<params::Word<WakeOptions::ClaUnit>, 2> kClaUnitWords{
+    {{"deg", WakeOptions::ClaUnit::PerDegree}, {"rad", WakeOptions::ClaUnit::PerRadian}}};
 
 params::Row<WakeOptions> quadrature_nodes_row() {
   params::Row<WakeOptions> r =
@@ -89,8 +89,8 @@ const params::Table<AircraftParams>& aircraft_table() {
 void WakeOptions::set(const std::string& name, const std::string& value) {
   const params::Row<WakeOptions>* row = wake_options_table().find(name);
   if (row == nullptr)
-    throw std::invalid_argument("unknown wake option '" + name + "' (valid: " +
-                                params::join(wake_options_table().keys()) + ")");
+    throw std::invalid_argument("unknown wake option '" + name +
+                                "' (valid: " + params::join(wake_options_table().keys()) + ")");
   WakeOptions updated = *this;  // leave *this untouched if the value is refused
   params::Value v;
   v.scalar = value;

@@ -26,7 +26,9 @@ class Section : public params::Source {
   [[noreturn]] void fail_at(const std::string& key_path, const std::string& reason) const {
     throw ScenarioError(source_ + ": " + (key_path.empty() ? std::string("(top level)") : key_path) + ": " + reason);
   }
-  [[noreturn]] void fail(const std::string& key, const std::string& reason) const override { fail_at(key_path(key), reason); }
+  [[noreturn]] void fail(const std::string& key, const std::string& reason) const override {
+    fail_at(key_path(key), reason);
+  }
   std::string key_path(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
   // Lookups go through a const node: yaml-cpp's non-const operator[] would insert the key.
   bool has(const std::string& key) const {
@@ -79,7 +81,9 @@ class Section : public params::Source {
 };
 
 /// Ids name DDS topics' keys and process names.
-std::string id_reason(const std::string& id) { return id.empty() || id.size() > 31 ? "must be 1 to 31 characters" : ""; }
+std::string id_reason(const std::string& id) {
+  return id.empty() || id.size() > 31 ? "must be 1 to 31 characters" : "";
+}
 
 const params::Table<flight::SecondOrderParams>& second_order_table() {
   using R = params::Rows<flight::SecondOrderParams>;
@@ -99,7 +103,8 @@ const params::Table<Scenario>& scenario_table() {
   using R = params::Rows<Scenario>;
   static const params::Table<Scenario> table({
       R::text("name", &Scenario::name, "the run's name"),
-      R::word("clock", &Scenario::clock, kClockWords, "lockstep: ticks as fast as every process answers; wall: real time"),
+      R::word("clock", &Scenario::clock, kClockWords,
+              "lockstep: ticks as fast as every process answers; wall: real time"),
       R::number("dt_s", &Scenario::dt_s, "s", Bound::Positive, "tick length"),
       R::number("duration_s", &Scenario::duration_s, "s", Bound::Positive, "run length"),
       R::integer("seed", &Scenario::seed, 0, 1000000000, "seed of every noise stream"),
@@ -170,8 +175,10 @@ FollowerSpec read_follower(Section s, const LeaderSpec& leader, const std::strin
   envelope.finish();
   const esc::SafetyEnvelope box(f.envelope, 1.0);
   if (f.start_m.norm() < f.envelope.min_separation_m)
-    s.fail("start", "inside the minimum separation of " + std::to_string(f.envelope.min_separation_m) + " m from the leader");
-  if (!box.contains(Eigen::Vector2d(f.start_m.y(), f.start_m.z()))) s.fail("start", "outside the follower's envelope box");
+    s.fail("start",
+           "inside the minimum separation of " + std::to_string(f.envelope.min_separation_m) + " m from the leader");
+  if (!box.contains(Eigen::Vector2d(f.start_m.y(), f.start_m.z())))
+    s.fail("start", "outside the follower's envelope box");
   s.finish();
   return f;
 }
@@ -280,7 +287,8 @@ std::string to_yaml(const Scenario& sc) {
 std::vector<params::ParameterSet> parameter_sets() {
   std::vector<params::ParameterSet> sets{
       {"(top level)", "the run; also `description` (free text, ignored)", scenario_table().describe(Scenario{})},
-      {"wake", "the wake model (also `--set` of `upwash-lab wake` and `map`)", aero::wake_options_table().describe(aero::WakeOptions{})},
+      {"wake", "the wake model (also `--set` of `upwash-lab wake` and `map`)",
+       aero::wake_options_table().describe(aero::WakeOptions{})},
       {"leader", "the formation's leader", leader_table().describe(LeaderSpec{})},
       {"followers[]", "each follower; also `follows` (the leader's id), `controller` and the sections below",
        follower_table().describe(FollowerSpec{})},

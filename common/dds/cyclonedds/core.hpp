@@ -133,8 +133,8 @@ class ReaderCore {
   std::atomic<std::int32_t> alive_writers_{0};
   std::atomic<std::int64_t> liveliness_lost_{0};
   DataCallback data_callback_;  // declared before the reader: outlives its listener
-  Entity waitset_;     // this reader's own wait set, for wait()
-  Entity subscriber_;  // owns the reader and its read condition
+  Entity waitset_;              // this reader's own wait set, for wait()
+  Entity subscriber_;           // owns the reader and its read condition
   dds_entity_t reader_ = 0;
   dds_entity_t condition_ = 0;
 };

@@ -12,8 +12,8 @@ namespace {
 dds_entity_t create_group(dds_entity_t participant, bool publisher, const EndpointOptions& options) {
   dds_qos_t* qos = dds_create_qos();
   if (!options.partition.empty()) dds_qset_partition1(qos, options.partition.c_str());
-  const dds_entity_t group = publisher ? dds_create_publisher(participant, qos, nullptr)
-                                       : dds_create_subscriber(participant, qos, nullptr);
+  const dds_entity_t group =
+      publisher ? dds_create_publisher(participant, qos, nullptr) : dds_create_subscriber(participant, qos, nullptr);
   dds_delete_qos(qos);
   return group;
 }

@@ -56,7 +56,7 @@ void acquire_domain(std::int32_t domain_id) {
                 " (a configuration that does not load, or no free participant index: see"
                 " Discovery/MaxAutoParticipantIndex)" +
                 (user != nullptr && *user != '\0' ? std::string("; configuration ") + kProfileVariable + "=" + user
-                                                   : std::string()));
+                                                  : std::string()));
   }
   use.handle = domain > 0 ? domain : 0;
 }
@@ -91,7 +91,7 @@ std::string reason(dds_return_t code) { return dds_strretcode(code); }
 const dds_topic_descriptor_t& topic_descriptor(Topic topic) {
   switch (topic) {
 #define UPWASH_CYCLONEDDS_DESCRIPTOR_CASE(Msg) \
-  case Topic::Msg:                                  \
+  case Topic::Msg:                             \
     return Wire<Msg>::descriptor();
     UPWASH_DDS_FOR_EACH_MESSAGE(UPWASH_CYCLONEDDS_DESCRIPTOR_CASE)
 #undef UPWASH_CYCLONEDDS_DESCRIPTOR_CASE
@@ -112,7 +112,8 @@ dds_entity_t ParticipantCore::topic(Topic which) {
   dds_entity_t& entry = topics_[static_cast<std::size_t>(which)];
   if (entry > 0) return entry;
   const std::string name(topic_name(which));
-  const dds_entity_t created = dds_create_topic(participant(), &topic_descriptor(which), name.c_str(), nullptr, nullptr);
+  const dds_entity_t created =
+      dds_create_topic(participant(), &topic_descriptor(which), name.c_str(), nullptr, nullptr);
   if (created < 0) throw Error(describe("creating the topic", which, reason(created)));
   entry = created;
   return entry;

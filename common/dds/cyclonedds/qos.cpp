@@ -12,12 +12,11 @@ dds_qos_t* make_endpoint_qos(const TopicQos& qos) {
   // Cyclone writers default to RELIABLE + VOLATILE + KEEP_LAST 1 and readers
   // to BEST_EFFORT, so every policy is set.
   dds_qos_t* out = dds_create_qos();
-  dds_qset_reliability(out,
-                       qos.reliability == Reliability::reliable ? DDS_RELIABILITY_RELIABLE
-                                                                : DDS_RELIABILITY_BEST_EFFORT,
-                       to_duration(qos.max_blocking, false));
-  dds_qset_durability(out, qos.durability == Durability::transient_local ? DDS_DURABILITY_TRANSIENT_LOCAL
-                                                                          : DDS_DURABILITY_VOLATILE);
+  dds_qset_reliability(
+      out, qos.reliability == Reliability::reliable ? DDS_RELIABILITY_RELIABLE : DDS_RELIABILITY_BEST_EFFORT,
+      to_duration(qos.max_blocking, false));
+  dds_qset_durability(
+      out, qos.durability == Durability::transient_local ? DDS_DURABILITY_TRANSIENT_LOCAL : DDS_DURABILITY_VOLATILE);
   dds_qset_history(out, DDS_HISTORY_KEEP_LAST, qos.history_depth);
   dds_qset_resource_limits(out, qos.max_samples(), qos.max_instances, qos.history_depth);
   dds_qset_deadline(out, to_duration(qos.deadline, true));

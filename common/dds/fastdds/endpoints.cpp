@@ -90,14 +90,14 @@ ReaderCore::ReaderCore(std::shared_ptr<ParticipantCore> participant, Topic topic
   apply(topic_qos(topic, participant_->options.qos), reader_qos);
   // The listener counts liveliness changes and calls the data callback, if one is set; data is
   // otherwise taken by polling or a WaitSet.
-  reader_ = subscriber_->create_datareader(topic_entity, reader_qos, this,
-                                           fdds::StatusMask::liveliness_changed() << fdds::StatusMask::data_available());
+  reader_ = subscriber_->create_datareader(
+      topic_entity, reader_qos, this, fdds::StatusMask::liveliness_changed() << fdds::StatusMask::data_available());
   if (reader_ == nullptr) {
     dp->delete_subscriber(subscriber_);
     throw Error(describe("creating a reader", topic, "Fast DDS refused (see its log)"));
   }
-  condition_ = reader_->create_readcondition(fdds::NOT_READ_SAMPLE_STATE, fdds::ANY_VIEW_STATE,
-                                             fdds::ANY_INSTANCE_STATE);
+  condition_ =
+      reader_->create_readcondition(fdds::NOT_READ_SAMPLE_STATE, fdds::ANY_VIEW_STATE, fdds::ANY_INSTANCE_STATE);
   if (condition_ == nullptr) {
     subscriber_->delete_datareader(reader_);
     dp->delete_subscriber(subscriber_);

@@ -47,7 +47,7 @@ fdds::DomainParticipant* create_participant(const ParticipantOptions& options) {
 fdds::TopicDataType* make_type_support(Topic topic) {
   switch (topic) {
 #define UPWASH_FASTDDS_TYPE_CASE(Msg) \
-  case Topic::Msg:                         \
+  case Topic::Msg:                    \
     return new Wire<Msg>::support();
     UPWASH_DDS_FOR_EACH_MESSAGE(UPWASH_FASTDDS_TYPE_CASE)
 #undef UPWASH_FASTDDS_TYPE_CASE

@@ -25,8 +25,8 @@ constexpr std::chrono::nanoseconds kNackSuppression = std::chrono::milliseconds{
 // BEST_EFFORT and writers to TRANSIENT_LOCAL, so every policy is set.
 template <class EndpointQos>
 void apply_common(const TopicQos& qos, EndpointQos& out) {
-  out.reliability().kind = qos.reliability == Reliability::reliable ? fdds::RELIABLE_RELIABILITY_QOS
-                                                                    : fdds::BEST_EFFORT_RELIABILITY_QOS;
+  out.reliability().kind =
+      qos.reliability == Reliability::reliable ? fdds::RELIABLE_RELIABILITY_QOS : fdds::BEST_EFFORT_RELIABILITY_QOS;
   out.reliability().max_blocking_time = to_duration(qos.max_blocking, false);
   out.durability().kind = qos.durability == Durability::transient_local ? fdds::TRANSIENT_LOCAL_DURABILITY_QOS
                                                                         : fdds::VOLATILE_DURABILITY_QOS;

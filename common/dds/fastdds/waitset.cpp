@@ -11,7 +11,9 @@ std::mutex& links_mutex() {
   return mutex;
 }
 
-WaitSetCore::WaitSetCore(const std::shared_ptr<ParticipantCore>& /*not needed: Fast DDS wait sets are free-standing*/) { waitset_.attach_condition(guard_); }
+WaitSetCore::WaitSetCore(const std::shared_ptr<ParticipantCore>& /*not needed: Fast DDS wait sets are free-standing*/) {
+  waitset_.attach_condition(guard_);
+}
 
 WaitSetCore::~WaitSetCore() {
   std::lock_guard lock(links_mutex());

@@ -16,13 +16,13 @@ namespace upwash::dds::detail {
 template <class Msg>
 struct Wire;
 
-#define UPWASH_FASTDDS_WIRE(Msg)                                   \
-  template <>                                                      \
-  struct Wire<Msg> {                                               \
-    using type = ::upwash::msg::Msg;                               \
-    using support = ::upwash::msg::Msg##PubSubType;                \
-  };                                                               \
-  void to_wire(const Msg& from, ::upwash::msg::Msg& to);           \
+#define UPWASH_FASTDDS_WIRE(Msg)                         \
+  template <>                                            \
+  struct Wire<Msg> {                                     \
+    using type = ::upwash::msg::Msg;                     \
+    using support = ::upwash::msg::Msg##PubSubType;      \
+  };                                                     \
+  void to_wire(const Msg& from, ::upwash::msg::Msg& to); \
   Msg from_wire(const ::upwash::msg::Msg& from);
 UPWASH_DDS_FOR_EACH_MESSAGE(UPWASH_FASTDDS_WIRE)
 #undef UPWASH_FASTDDS_WIRE

@@ -44,11 +44,16 @@ void write(const std::filesystem::path& path, const std::string& text) {
 upwash::idlgen::FieldKind field_kind(upwash_field_kind kind) {
   using upwash::idlgen::FieldKind;
   switch (kind) {
-    case UPWASH_FIELD_BOUNDED_STRING: return FieldKind::bounded_string;
-    case UPWASH_FIELD_ENUM: return FieldKind::enumeration;
-    case UPWASH_FIELD_DOUBLE: return FieldKind::float64;
-    case UPWASH_FIELD_INT32: return FieldKind::int32;
-    case UPWASH_FIELD_UINT64: return FieldKind::uint64;
+    case UPWASH_FIELD_BOUNDED_STRING:
+      return FieldKind::bounded_string;
+    case UPWASH_FIELD_ENUM:
+      return FieldKind::enumeration;
+    case UPWASH_FIELD_DOUBLE:
+      return FieldKind::float64;
+    case UPWASH_FIELD_INT32:
+      return FieldKind::int32;
+    case UPWASH_FIELD_UINT64:
+      return FieldKind::uint64;
   }
   throw upwash::idlgen::SchemaError("unknown field kind");
 }

@@ -27,25 +27,25 @@ typedef enum upwash_field_kind {
 } upwash_field_kind;
 
 /** Appends one part of the message module's name (e.g. "upwash", then "msg"). */
-void upwash_builder_module(upwash_builder *b, const char *part);
+void upwash_builder_module(upwash_builder* b, const char* part);
 /** A `typedef string<bound> name;`. */
-void upwash_builder_bound(upwash_builder *b, const char *name, uint32_t bound);
+void upwash_builder_bound(upwash_builder* b, const char* name, uint32_t bound);
 /** Starts an enum; its enumerators follow. */
-void upwash_builder_enum(upwash_builder *b, const char *name);
-void upwash_builder_enumerator(upwash_builder *b, const char *name, uint32_t value);
+void upwash_builder_enum(upwash_builder* b, const char* name);
+void upwash_builder_enumerator(upwash_builder* b, const char* name, uint32_t value);
 /** A `const long` in the module `scope` below the message module ("" or e.g. "drag_status"). */
-void upwash_builder_constant(upwash_builder *b, const char *scope, const char *name, int32_t value);
+void upwash_builder_constant(upwash_builder* b, const char* scope, const char* name, int32_t value);
 /** Starts a struct; its fields follow. */
-void upwash_builder_message(upwash_builder *b, const char *name);
+void upwash_builder_message(upwash_builder* b, const char* name);
 /** One field; enum_name for UPWASH_FIELD_ENUM, bound for strings, array_size 0 for a scalar. */
-void upwash_builder_field(upwash_builder *b, const char *name, upwash_field_kind kind, const char *enum_name,
+void upwash_builder_field(upwash_builder* b, const char* name, upwash_field_kind kind, const char* enum_name,
                           uint32_t bound, uint32_t array_size, bool key);
 
 /** A new, empty Schema; NULL when out of memory. */
-upwash_builder *upwash_builder_new(void);
-void upwash_builder_delete(upwash_builder *b);
+upwash_builder* upwash_builder_new(void);
+void upwash_builder_delete(upwash_builder* b);
 /** Writes every generated file under output_dir; 0 on success, else -1 with the reason in error. */
-int upwash_builder_write(const upwash_builder *b, const char *output_dir, const char *idl_name, char *error,
+int upwash_builder_write(const upwash_builder* b, const char* output_dir, const char* idl_name, char* error,
                          size_t error_size);
 
 #if defined(__cplusplus)

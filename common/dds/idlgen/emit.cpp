@@ -48,11 +48,21 @@ const Enum& find_enum(const Schema& schema, const std::string& name) {
 std::string cpp_type(const Field& f) {
   std::string scalar;
   switch (f.kind) {
-    case FieldKind::bounded_string: scalar = "std::string"; break;
-    case FieldKind::enumeration: scalar = f.enum_name; break;
-    case FieldKind::float64: scalar = "double"; break;
-    case FieldKind::int32: scalar = "std::int32_t"; break;
-    case FieldKind::uint64: scalar = "std::uint64_t"; break;
+    case FieldKind::bounded_string:
+      scalar = "std::string";
+      break;
+    case FieldKind::enumeration:
+      scalar = f.enum_name;
+      break;
+    case FieldKind::float64:
+      scalar = "double";
+      break;
+    case FieldKind::int32:
+      scalar = "std::int32_t";
+      break;
+    case FieldKind::uint64:
+      scalar = "std::uint64_t";
+      break;
   }
   if (f.array_size == 0) return scalar;
   return "std::array<" + scalar + ", " + std::to_string(f.array_size) + ">";
@@ -61,14 +71,17 @@ std::string cpp_type(const Field& f) {
 std::string cpp_initializer(const Schema& schema, const Field& f) {
   if (f.array_size != 0) return "{}";
   switch (f.kind) {
-    case FieldKind::bounded_string: return "";
+    case FieldKind::bounded_string:
+      return "";
     case FieldKind::enumeration: {
       const Enum& e = find_enum(schema, f.enum_name);
       return " = " + e.name + "::" + enumerator_name(e.enumerators.front());
     }
-    case FieldKind::float64: return " = 0.0";
+    case FieldKind::float64:
+      return " = 0.0";
     case FieldKind::int32:
-    case FieldKind::uint64: return " = 0";
+    case FieldKind::uint64:
+      return " = 0";
   }
   return "";
 }
@@ -124,9 +137,10 @@ std::string emit_messages(const Schema& schema, const std::string& idl_name) {
     }
     out += "  bool operator==(const " + m.name + "&) const = default;\n};\n";
   }
-  out += "\n/// Every message type, X(Msg): the topic table and the vendor backends\n"
-         "/// (explicit instantiations, wire traits) are written once over it.\n"
-         "#define UPWASH_DDS_FOR_EACH_MESSAGE(X)";
+  out +=
+      "\n/// Every message type, X(Msg): the topic table and the vendor backends\n"
+      "/// (explicit instantiations, wire traits) are written once over it.\n"
+      "#define UPWASH_DDS_FOR_EACH_MESSAGE(X)";
   for (const Message& m : schema.messages) out += " \\\n  X(" + m.name + ")";
   out += "\n\n}  // namespace " + std::string(kNamespace) + "\n";
   return out;
@@ -160,12 +174,14 @@ std::string emit_finite(const Schema& schema, const std::string& idl_name) {
 
 std::string emit_fields(const Schema& schema, const std::string& idl_name) {
   std::string out = header(idl_name, "Every field of every message, visited in declaration order (for tests).");
-  out += "#pragma once\n\n#include <concepts>\n#include <cstddef>\n#include <string_view>\n#include <type_traits>\n\n"
-         "#include \"upwash/dds/messages.hpp\"\n\n";
+  out +=
+      "#pragma once\n\n#include <concepts>\n#include <cstddef>\n#include <string_view>\n#include <type_traits>\n\n"
+      "#include \"upwash/dds/messages.hpp\"\n\n";
   out += "namespace " + std::string(kNamespace) + " {\n\n";
-  out += "/// A field as visit_fields() hands it over.\nstruct FieldInfo {\n"
-         "  std::string_view name;      ///< the IDL member name\n"
-         "  std::size_t max_length = 0;  ///< a bounded string's bound; 0 for other fields\n};\n";
+  out +=
+      "/// A field as visit_fields() hands it over.\nstruct FieldInfo {\n"
+      "  std::string_view name;      ///< the IDL member name\n"
+      "  std::size_t max_length = 0;  ///< a bounded string's bound; 0 for other fields\n};\n";
   for (const Message& m : schema.messages) {
     out += "\n/// Calls f(FieldInfo, field) for every field of a (const) " + m.name + ".\n";
     out += "template <class M, class F>\n  requires std::same_as<std::remove_const_t<M>, " + m.name +
@@ -183,10 +199,10 @@ namespace {
 
 /// One vendor's spelling of the conversions, field by field.
 struct Spelling {
-  std::string what;                                                        ///< the file's first comment line
-  std::function<std::string(const std::string&)> wire_name;                ///< IDL type name -> vendor type
-  std::function<std::string(const Message&, const Field&)> to_statement;   ///< `to.x = from.x;` in to_wire
-  std::function<std::string(const Field&)> from_expression;                ///< the value of `.x` in from_wire
+  std::string what;                                                       ///< the file's first comment line
+  std::function<std::string(const std::string&)> wire_name;               ///< IDL type name -> vendor type
+  std::function<std::string(const Message&, const Field&)> to_statement;  ///< `to.x = from.x;` in to_wire
+  std::function<std::string(const Field&)> from_expression;               ///< the value of `.x` in from_wire
 };
 
 /// to_wire(const Msg&, Wire&) and `Msg from_wire(const Wire&)` for every message, spelled for one vendor.
@@ -214,48 +230,51 @@ std::string emit_fastdds_convert(const Schema& schema, const std::string& idl_na
       schema, idl_name,
       {.what = "Fast DDS backend: project structs <-> fastddsgen classes, one pair per message.",
        .wire_name = wire_name,
-       .to_statement =
-           [&](const Message& m, const Field& f) -> std::string {
-             switch (f.kind) {
-               case FieldKind::bounded_string:
-                 return "set_bounded(to." + f.name + "(), from." + f.name + ", " + quoted_field(m, f) + ");";
-               case FieldKind::enumeration:
-                 return "to." + f.name + "(static_cast<" + wire_name(f.enum_name) + ">(from." + f.name + "));";
-               default: return "to." + f.name + "(from." + f.name + ");";
-             }
-           },
+       .to_statement = [&](const Message& m, const Field& f) -> std::string {
+         switch (f.kind) {
+           case FieldKind::bounded_string:
+             return "set_bounded(to." + f.name + "(), from." + f.name + ", " + quoted_field(m, f) + ");";
+           case FieldKind::enumeration:
+             return "to." + f.name + "(static_cast<" + wire_name(f.enum_name) + ">(from." + f.name + "));";
+           default:
+             return "to." + f.name + "(from." + f.name + ");";
+         }
+       },
        .from_expression = [](const Field& f) -> std::string {
          switch (f.kind) {
-           case FieldKind::bounded_string: return "from." + f.name + "().to_string()";
-           case FieldKind::enumeration: return "static_cast<" + f.enum_name + ">(from." + f.name + "())";
-           default: return "from." + f.name + "()";
+           case FieldKind::bounded_string:
+             return "from." + f.name + "().to_string()";
+           case FieldKind::enumeration:
+             return "static_cast<" + f.enum_name + ">(from." + f.name + "())";
+           default:
+             return "from." + f.name + "()";
          }
        }});
 }
 
 std::string emit_cyclonedds_convert(const Schema& schema, const std::string& idl_name) {
   const auto wire_name = [&](const std::string& name) { return cyclonedds_name(schema, name); };
-  return emit_converters(
-      schema, idl_name,
-      {.what = "Cyclone DDS backend: project structs <-> idlc structs, one pair per message.",
-       .wire_name = wire_name,
-       .to_statement =
-           [&](const Message& m, const Field& f) -> std::string {
-             if (f.kind == FieldKind::bounded_string) {
-               return "set_bounded(to." + f.name + ", from." + f.name + ", " + quoted_field(m, f) + ");";
-             }
-             if (f.array_size != 0) return "set_array(to." + f.name + ", from." + f.name + ");";
-             if (f.kind == FieldKind::enumeration) {
-               return "to." + f.name + " = static_cast<" + wire_name(f.enum_name) + ">(from." + f.name + ");";
-             }
-             return "to." + f.name + " = from." + f.name + ";";
-           },
-       .from_expression = [](const Field& f) -> std::string {
-         if (f.kind == FieldKind::bounded_string) return "get_bounded(from." + f.name + ")";
-         if (f.array_size != 0) return "get_array(from." + f.name + ")";
-         if (f.kind == FieldKind::enumeration) return "static_cast<" + f.enum_name + ">(from." + f.name + ")";
-         return "from." + f.name;
-       }});
+  return emit_converters(schema, idl_name,
+                         {.what = "Cyclone DDS backend: project structs <-> idlc structs, one pair per message.",
+                          .wire_name = wire_name,
+                          .to_statement = [&](const Message& m, const Field& f) -> std::string {
+                            if (f.kind == FieldKind::bounded_string) {
+                              return "set_bounded(to." + f.name + ", from." + f.name + ", " + quoted_field(m, f) + ");";
+                            }
+                            if (f.array_size != 0) return "set_array(to." + f.name + ", from." + f.name + ");";
+                            if (f.kind == FieldKind::enumeration) {
+                              return "to." + f.name + " = static_cast<" + wire_name(f.enum_name) + ">(from." + f.name +
+                                     ");";
+                            }
+                            return "to." + f.name + " = from." + f.name + ";";
+                          },
+                          .from_expression = [](const Field& f) -> std::string {
+                            if (f.kind == FieldKind::bounded_string) return "get_bounded(from." + f.name + ")";
+                            if (f.array_size != 0) return "get_array(from." + f.name + ")";
+                            if (f.kind == FieldKind::enumeration)
+                              return "static_cast<" + f.enum_name + ">(from." + f.name + ")";
+                            return "from." + f.name;
+                          }});
 }
 
 }  // namespace upwash::idlgen

@@ -23,27 +23,27 @@
 enum { max_depth = 16 };
 
 typedef struct reader {
-  upwash_builder *b;
-  const char *scope[max_depth]; /* the modules around the node being read */
+  upwash_builder* b;
+  const char* scope[max_depth]; /* the modules around the node being read */
   size_t depth;
-  const char *message_module[max_depth]; /* the module of the first type */
+  const char* message_module[max_depth]; /* the module of the first type */
   size_t message_depth;                  /* 0 until the first type */
-  char *error;
+  char* error;
   size_t error_size;
   jmp_buf fail;
 } reader;
 
 /* Writes "FILE:LINE: what" into the error and unwinds to upwash_read_tree. */
-_Noreturn static void fail(reader *r, const void *node, const char *what) {
-  const idl_location_t *where = idl_location(node);
-  const char *file = where != NULL && where->first.file != NULL ? where->first.file->name : "?";
+_Noreturn static void fail(reader* r, const void* node, const char* what) {
+  const idl_location_t* where = idl_location(node);
+  const char* file = where != NULL && where->first.file != NULL ? where->first.file->name : "?";
   const unsigned line = where != NULL ? (unsigned)where->first.line : 0u;
   snprintf(r->error, r->error_size, "%s:%u: %s", file, line, what);
   longjmp(r->fail, 1);
 }
 
 /* Types live in one module (the first that declares one); the C++ namespace stands for it. */
-static void in_message_module(reader *r, const void *node) {
+static void in_message_module(reader* r, const void* node) {
   if (r->message_depth == 0) {
     if (r->depth == 0) fail(r, node, "types must be declared in a module");
     for (size_t i = 0; i < r->depth; ++i) {
@@ -57,7 +57,7 @@ static void in_message_module(reader *r, const void *node) {
   if (!same) fail(r, node, "every type must be declared in the module of the first one");
 }
 
-static void read_const(reader *r, const idl_const_t *node) {
+static void read_const(reader* r, const idl_const_t* node) {
   int inside = r->message_depth != 0 && r->depth >= r->message_depth;
   for (size_t i = 0; inside && i < r->message_depth; ++i) inside = strcmp(r->scope[i], r->message_module[i]) == 0;
   if (!inside) fail(r, node, "a constant must follow the first type, in its module or a module inside it");
@@ -69,13 +69,13 @@ static void read_const(reader *r, const idl_const_t *node) {
     if (i > r->message_depth) strncat(scope, "::", sizeof scope - strlen(scope) - 1);
     strncat(scope, r->scope[i], sizeof scope - strlen(scope) - 1);
   }
-  const idl_literal_t *literal = node->const_expr;
+  const idl_literal_t* literal = node->const_expr;
   upwash_builder_constant(r->b, scope, node->name->identifier, literal->value.int32);
 }
 
-static void read_typedef(reader *r, const idl_typedef_t *node) {
+static void read_typedef(reader* r, const idl_typedef_t* node) {
   in_message_module(r, node);
-  const idl_declarator_t *d;
+  const idl_declarator_t* d;
   IDL_FOREACH(d, node->declarators) {
     if (!idl_is_bounded_string(node->type_spec) || idl_is_array(d)) {
       fail(r, d, "only `typedef string<N> Name;` is mapped");
@@ -84,23 +84,23 @@ static void read_typedef(reader *r, const idl_typedef_t *node) {
   }
 }
 
-static void read_enum(reader *r, const idl_enum_t *node) {
+static void read_enum(reader* r, const idl_enum_t* node) {
   in_message_module(r, node);
   upwash_builder_enum(r->b, node->name->identifier);
-  const idl_enumerator_t *e;
+  const idl_enumerator_t* e;
   IDL_FOREACH(e, node->enumerators) { upwash_builder_enumerator(r->b, e->name->identifier, e->value.value); }
 }
 
-static void read_field(reader *r, const idl_member_t *member, const idl_declarator_t *declarator) {
+static void read_field(reader* r, const idl_member_t* member, const idl_declarator_t* declarator) {
   uint32_t array_size = 0;
   if (idl_is_array(declarator)) {
     if (idl_degree(declarator->const_expr) != 1) fail(r, declarator, "only one-dimensional arrays are mapped");
     array_size = idl_array_size(declarator);
   }
-  const void *type = idl_strip(member->type_spec, IDL_STRIP_ALIASES);
+  const void* type = idl_strip(member->type_spec, IDL_STRIP_ALIASES);
   if (idl_is_array(type)) fail(r, member, "array typedefs are not mapped");
   upwash_field_kind kind;
-  const char *enum_name = NULL;
+  const char* enum_name = NULL;
   uint32_t bound = 0;
   switch (idl_type(type)) {
     case IDL_STRING:
@@ -112,33 +112,40 @@ static void read_field(reader *r, const idl_member_t *member, const idl_declarat
       kind = UPWASH_FIELD_ENUM;
       enum_name = idl_identifier(type);
       break;
-    case IDL_DOUBLE: kind = UPWASH_FIELD_DOUBLE; break;
-    case IDL_LONG: kind = UPWASH_FIELD_INT32; break;
-    case IDL_ULLONG: kind = UPWASH_FIELD_UINT64; break;
-    default: fail(r, member, "only bounded strings, enums, double, long and unsigned long long are mapped");
+    case IDL_DOUBLE:
+      kind = UPWASH_FIELD_DOUBLE;
+      break;
+    case IDL_LONG:
+      kind = UPWASH_FIELD_INT32;
+      break;
+    case IDL_ULLONG:
+      kind = UPWASH_FIELD_UINT64;
+      break;
+    default:
+      fail(r, member, "only bounded strings, enums, double, long and unsigned long long are mapped");
   }
   if (array_size != 0 && kind != UPWASH_FIELD_DOUBLE) fail(r, member, "only arrays of double are mapped");
   upwash_builder_field(r->b, declarator->name->identifier, kind, enum_name, bound, array_size, member->key.value);
 }
 
-static void read_struct(reader *r, const idl_struct_t *node) {
+static void read_struct(reader* r, const idl_struct_t* node) {
   in_message_module(r, node);
   if (node->inherit_spec != NULL) fail(r, node, "struct inheritance is not mapped");
   if (node->extensibility.value != IDL_FINAL) fail(r, node, "every struct must be @final (XCDR1 for Fast DDS 2.9)");
   upwash_builder_message(r->b, node->name->identifier);
-  const idl_member_t *member;
+  const idl_member_t* member;
   IDL_FOREACH(member, node->members) {
     if (member->optional.value) fail(r, member, "@optional is not mapped");
-    const idl_declarator_t *d;
+    const idl_declarator_t* d;
     IDL_FOREACH(d, member->declarators) { read_field(r, member, d); }
   }
 }
 
-static void read_definitions(reader *r, const void *list) {
-  const void *node;
+static void read_definitions(reader* r, const void* list) {
+  const void* node;
   IDL_FOREACH(node, list) {
     if (idl_is_module(node)) {
-      const idl_module_t *module = node;
+      const idl_module_t* module = node;
       if (r->depth == max_depth) fail(r, node, "modules nested too deep");
       r->scope[r->depth++] = module->name->identifier;
       read_definitions(r, module->definitions);
@@ -160,7 +167,7 @@ static void read_definitions(reader *r, const void *list) {
 }
 
 /* Walks the parsed file into b; 0 on success, else -1 with "FILE:LINE: REASON" in error. */
-static int read_tree(const idl_pstate_t *pstate, upwash_builder *b, char *error, size_t error_size) {
+static int read_tree(const idl_pstate_t* pstate, upwash_builder* b, char* error, size_t error_size) {
   reader r;
   memset(&r, 0, sizeof r);
   r.b = b;
@@ -176,15 +183,15 @@ static int read_tree(const idl_pstate_t *pstate, upwash_builder *b, char *error,
 }
 
 /* idlc's entry point: 0 on success, else -1 with the reason on stderr. */
-__attribute__((visibility("default"))) int generate(const idl_pstate_t *pstate, const idlc_generator_config_t *config) {
+__attribute__((visibility("default"))) int generate(const idl_pstate_t* pstate, const idlc_generator_config_t* config) {
   char error[512] = "";
-  upwash_builder *b = upwash_builder_new();
+  upwash_builder* b = upwash_builder_new();
   if (b == NULL) {
     fprintf(stderr, "upwash idlc plugin: out of memory\n");
     return -1;
   }
-  const char *idl_name = pstate->sources != NULL ? pstate->sources->file->name : "the IDL";
-  const char *output_dir = config->output_dir != NULL ? config->output_dir : ".";
+  const char* idl_name = pstate->sources != NULL ? pstate->sources->file->name : "the IDL";
+  const char* output_dir = config->output_dir != NULL ? config->output_dir : ".";
   int result = read_tree(pstate, b, error, sizeof error);
   if (result == 0) result = upwash_builder_write(b, output_dir, idl_name, error, sizeof error);
   upwash_builder_delete(b);

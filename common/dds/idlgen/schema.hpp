@@ -43,9 +43,9 @@ enum class FieldKind { bounded_string, enumeration, float64, int32, uint64 };
 struct Field {
   std::string name;
   FieldKind kind = FieldKind::float64;
-  std::string enum_name;        ///< for FieldKind::enumeration
-  std::uint32_t bound = 0;      ///< for FieldKind::bounded_string: the longest string
-  std::uint32_t array_size = 0; ///< 0 for a scalar, else the fixed array length
+  std::string enum_name;         ///< for FieldKind::enumeration
+  std::uint32_t bound = 0;       ///< for FieldKind::bounded_string: the longest string
+  std::uint32_t array_size = 0;  ///< 0 for a scalar, else the fixed array length
   bool key = false;
 };
 

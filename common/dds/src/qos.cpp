@@ -44,54 +44,54 @@ constexpr std::array<TopicRow, kTopicCount> kTopicTable = {{
     // that starts late (a restarted wake-field shard, the recorder, a follower
     // in a reverse-order start) still learns the formation; KEEP_LAST 1 because
     // only the latest description of an aircraft matters. Not periodic.
-    {Topic::AircraftInfo, "upwash/AircraftInfo", "upwash::msg::AircraftInfo", true,
-     Reliability::reliable, Durability::transient_local, 1, false},
+    {Topic::AircraftInfo, "upwash/AircraftInfo", "upwash::msg::AircraftInfo", true, Reliability::reliable,
+     Durability::transient_local, 1, false},
     // Every aircraft's pose every tick. VOLATILE: a late joiner needs current
     // poses, not history. Depth kPerTickHistoryDepth per aircraft (64 ms at
     // 1 kHz): a reader that falls further behind one aircraft loses a sample,
     // which then shows in sample_lost_count.
-    {Topic::Pose, "upwash/Pose", "upwash::msg::Pose", true,
-     Reliability::reliable, Durability::volatile_, kPerTickHistoryDepth, true},
+    {Topic::Pose, "upwash/Pose", "upwash::msg::Pose", true, Reliability::reliable, Durability::volatile_,
+     kPerTickHistoryDepth, true},
     // A follower's drag request. Keyed by follower so that one follower's
     // requests can never displace another's (KEEP_LAST depth counts per
     // instance). Depth 16: a follower has one request per tick outstanding,
     // plus its resends.
-    {Topic::DragRequest, "upwash/DragRequest", "upwash::msg::DragRequest", true,
-     Reliability::reliable, Durability::volatile_, 16, true},
+    {Topic::DragRequest, "upwash/DragRequest", "upwash::msg::DragRequest", true, Reliability::reliable,
+     Durability::volatile_, 16, true},
     // The wake-field service's reply, written into the asking follower's
     // partition (reply_partition()) so that it is not fanned out to every
     // client. Keyed and sized like the request it answers.
-    {Topic::DragReply, "upwash/DragReply", "upwash::msg::DragReply", true,
-     Reliability::reliable, Durability::volatile_, 16, true},
+    {Topic::DragReply, "upwash/DragReply", "upwash::msg::DragReply", true, Reliability::reliable, Durability::volatile_,
+     16, true},
     // A follower's drag measurement, the ESC's input, every tick. Depth as Pose.
-    {Topic::DragSample, "upwash/DragSample", "upwash::msg::DragSample", true,
-     Reliability::reliable, Durability::volatile_, kPerTickHistoryDepth, true},
+    {Topic::DragSample, "upwash/DragSample", "upwash::msg::DragSample", true, Reliability::reliable,
+     Durability::volatile_, kPerTickHistoryDepth, true},
     // The ESC's command for one tick; a lost command stalls its follower.
     // Depth 16: the ESC is at most a tick or two ahead of its aircraft.
-    {Topic::EscCommand, "upwash/EscCommand", "upwash::msg::EscCommand", true,
-     Reliability::reliable, Durability::volatile_, 16, true},
+    {Topic::EscCommand, "upwash/EscCommand", "upwash::msg::EscCommand", true, Reliability::reliable,
+     Durability::volatile_, 16, true},
     // The ESC's estimates, for the record only; still RELIABLE so the
     // recorder's table is complete and comparable with the in-process run.
     // Depth as Pose, for a recorder that falls behind while writing files.
-    {Topic::EscState, "upwash/EscState", "upwash::msg::EscState", true,
-     Reliability::reliable, Durability::volatile_, kPerTickHistoryDepth, true},
+    {Topic::EscState, "upwash/EscState", "upwash::msg::EscState", true, Reliability::reliable, Durability::volatile_,
+     kPerTickHistoryDepth, true},
     // The lockstep clock (one writer, no key). TRANSIENT_LOCAL so a process
     // that joins late gets the current tick at once instead of waiting for the
     // next one (it drops the older ones as ticks from the past). Depth
     // kTickHistoryDepth: the clock never runs more than its window (at most
     // this depth) ahead of the slowest participant.
-    {Topic::ClockTick, "upwash/Tick", "upwash::msg::ClockTick", false,
-     Reliability::reliable, Durability::transient_local, kTickHistoryDepth, true},
+    {Topic::ClockTick, "upwash/Tick", "upwash::msg::ClockTick", false, Reliability::reliable,
+     Durability::transient_local, kTickHistoryDepth, true},
     // "I finished tick k", one instance per participant. The clock advances
     // only when every participant has reported, so a lost report stalls the
     // run. Depth 16 per participant.
-    {Topic::Progress, "upwash/Progress", "upwash::msg::Progress", true,
-     Reliability::reliable, Durability::volatile_, 16, true},
+    {Topic::Progress, "upwash/Progress", "upwash::msg::Progress", true, Reliability::reliable, Durability::volatile_,
+     16, true},
     // Start or stop the run (no key). The latest command is the state of the
     // run: TRANSIENT_LOCAL KEEP_LAST 1, so a process that starts after the run
     // did still learns it has started (or stopped). Not periodic.
-    {Topic::RunControl, "upwash/RunControl", "upwash::msg::RunControl", false,
-     Reliability::reliable, Durability::transient_local, 1, false},
+    {Topic::RunControl, "upwash/RunControl", "upwash::msg::RunControl", false, Reliability::reliable,
+     Durability::transient_local, 1, false},
 }};
 
 constexpr bool table_is_in_topic_order() {
@@ -112,9 +112,7 @@ std::string_view type_name(Topic topic) noexcept { return row(topic).type_name; 
 
 bool topic_is_keyed(Topic topic) noexcept { return row(topic).keyed; }
 
-std::string reply_partition(std::string_view follower_id) {
-  return std::string("upwash.reply.").append(follower_id);
-}
+std::string reply_partition(std::string_view follower_id) { return std::string("upwash.reply.").append(follower_id); }
 
 TopicQos topic_qos(Topic topic, const QosOptions& options) {
   const TopicRow& r = row(topic);

@@ -24,17 +24,21 @@ template <class P>
 std::vector<params::Row<P>> filter_rows(const std::string& state) {
   using R = params::Rows<P>;
   return {
-      R::integer("differences", [](auto& p) -> auto& { return p.filter.differences; }, 1, 1000000000,
-                 "N, delayed differences per EKF measurement (eq. (14))"),
+      R::integer(
+          "differences", [](auto& p) -> auto& { return p.filter.differences; }, 1, 1000000000,
+          "N, delayed differences per EKF measurement (eq. (14))"),
       R::section("dither", &P::dither, dither_table(), "the dither added to the centre"),
-      R::vector("s0", [](auto& p) -> auto& { return p.filter.s0; }, Entries::Numbers, "per m, per m^2",
-                "initial EKF state " + state),
-      R::number("p0", [](auto& p) -> auto& { return p.filter.p0; }, "-", Bound::Positive,
-                "initial covariance P0 = p0 I"),
-      R::vector("q_diag", [](auto& p) -> auto& { return p.filter.q_diag; }, Entries::PositiveNumbers, "per tick",
-                "process noise Q (diagonal), same order as s0"),
-      R::list("r_diag", [](auto& p) -> auto& { return p.filter.r_diag; }, Entries::PositiveNumbers, "Delta C_D^2",
-              "measurement noise R: 1 entry (every row) or one per difference", r_size_reason<P>),
+      R::vector(
+          "s0", [](auto& p) -> auto& { return p.filter.s0; }, Entries::Numbers, "per m, per m^2",
+          "initial EKF state " + state),
+      R::number(
+          "p0", [](auto& p) -> auto& { return p.filter.p0; }, "-", Bound::Positive, "initial covariance P0 = p0 I"),
+      R::vector(
+          "q_diag", [](auto& p) -> auto& { return p.filter.q_diag; }, Entries::PositiveNumbers, "per tick",
+          "process noise Q (diagonal), same order as s0"),
+      R::list(
+          "r_diag", [](auto& p) -> auto& { return p.filter.r_diag; }, Entries::PositiveNumbers, "Delta C_D^2",
+          "measurement noise R: 1 entry (every row) or one per difference", r_size_reason<P>),
   };
 }
 
@@ -56,8 +60,9 @@ const params::Table<NewtonRaphsonParams>& newton_raphson_table() {
     std::vector<params::Row<NewtonRaphsonParams>> rows{
         R::number("gamma", &NewtonRaphsonParams::gamma, "-", Bound::Positive, "Newton step size per tick")};
     for (auto& r : filter_rows<NewtonRaphsonParams>("[g1, g2, H11, H22]")) rows.push_back(std::move(r));
-    rows.push_back(R::word("guard", &NewtonRaphsonParams::guard, kHessianGuardWords,
-                           "Newton step on a Hessian estimate near 0 or < 0: saddle-free (|H_ii|) or raw (the paper's)"));
+    rows.push_back(
+        R::word("guard", &NewtonRaphsonParams::guard, kHessianGuardWords,
+                "Newton step on a Hessian estimate near 0 or < 0: saddle-free (|H_ii|) or raw (the paper's)"));
     rows.push_back(R::number("hessian_floor_per_m2", &NewtonRaphsonParams::hessian_floor_per_m2, "per m^2",
                              Bound::Positive, "least |H_ii| the Newton step divides by"));
     return rows;
@@ -68,8 +73,8 @@ const params::Table<NewtonRaphsonParams>& newton_raphson_table() {
 const params::Table<ClassicEkfParams>& classic_ekf_table() {
   using R = params::Rows<ClassicEkfParams>;
   static const params::Table<ClassicEkfParams> table([] {
-    std::vector<params::Row<ClassicEkfParams>> rows{R::number("gain", &ClassicEkfParams::gain, "m^2/s", Bound::Positive,
-                                                              "integral gain: c -= gain g dt")};
+    std::vector<params::Row<ClassicEkfParams>> rows{
+        R::number("gain", &ClassicEkfParams::gain, "m^2/s", Bound::Positive, "integral gain: c -= gain g dt")};
     for (auto& r : filter_rows<ClassicEkfParams>("[g1, g2]")) rows.push_back(std::move(r));
     return rows;
   }());

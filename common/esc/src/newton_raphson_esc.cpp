@@ -53,7 +53,8 @@ class NewtonRaphsonEsc final : public detail::FilteredSeeker<NewtonRaphsonFilter
  public:
   NewtonRaphsonEsc(const NewtonRaphsonParams& p, const EnvelopeLimits& env, double dt_s)
       : FilteredSeeker(p.dither, p.gate, env, dt_s, p.filter), params_(p) {
-    if (!(p.gamma > 0.0) || !std::isfinite(p.gamma)) throw std::invalid_argument("Newton-Raphson ESC: gamma must be > 0");
+    if (!(p.gamma > 0.0) || !std::isfinite(p.gamma))
+      throw std::invalid_argument("Newton-Raphson ESC: gamma must be > 0");
     if (!(p.hessian_floor_per_m2 > 0.0) || !std::isfinite(p.hessian_floor_per_m2))
       throw std::invalid_argument("Newton-Raphson ESC: hessian_floor_per_m2 must be > 0");
   }
@@ -70,7 +71,8 @@ class NewtonRaphsonEsc final : public detail::FilteredSeeker<NewtonRaphsonFilter
 
 }  // namespace
 
-std::unique_ptr<ExtremumSeeker> make_newton_raphson(const NewtonRaphsonParams& p, const EnvelopeLimits& env, double dt_s) {
+std::unique_ptr<ExtremumSeeker> make_newton_raphson(const NewtonRaphsonParams& p, const EnvelopeLimits& env,
+                                                    double dt_s) {
   return std::make_unique<NewtonRaphsonEsc>(p, env, dt_s);
 }
 

@@ -49,8 +49,8 @@ SafetyEnvelope::SafetyEnvelope(const EnvelopeLimits& limits, double dt_s) : limi
   if (!(dt_s > 0.0) || !finite(dt_s)) bad("dt_s must be finite and > 0");
   // The box is convex, so it lies inside the keep-out disc iff all its corners do.
   const double r = keep_out_radius_m(l);
-  const std::array<Vec2, 4> corners{Vec2(l.y_min_m, l.z_min_m), Vec2(l.y_max_m, l.z_min_m),
-                                    Vec2(l.y_min_m, l.z_max_m), Vec2(l.y_max_m, l.z_max_m)};
+  const std::array<Vec2, 4> corners{Vec2(l.y_min_m, l.z_min_m), Vec2(l.y_max_m, l.z_min_m), Vec2(l.y_min_m, l.z_max_m),
+                                    Vec2(l.y_max_m, l.z_max_m)};
   if (std::all_of(corners.begin(), corners.end(), [&](const Vec2& c) { return c.norm() < r; }))
     bad("the box lies inside the separation sphere: no position is allowed");
 }
@@ -128,7 +128,8 @@ Eigen::Vector2d SafetyEnvelope::apply(const Eigen::Vector2d& requested_m) {
     // lengthen it. Alternate the two projections a few times, then, if still too long, keep the
     // farthest allowed point found by bisection on the capped segment from the last command
     // (which is allowed, so the result always is).
-    for (int i = 0; i < 8 && (out - last_).norm() > max_step; ++i) out = clamp_static(rate_limited(last_, out, max_step));
+    for (int i = 0; i < 8 && (out - last_).norm() > max_step; ++i)
+      out = clamp_static(rate_limited(last_, out, max_step));
     if ((out - last_).norm() > max_step) {
       const Vec2 target = rate_limited(last_, out, max_step);
       double lo = 0.0, hi = 1.0;

@@ -33,8 +33,7 @@ class SecondOrderAutopilot final : public Autopilot {
     position_m_ = position_m;
     correction_mps_.setZero();
   }
-  Eigen::Vector3d step(const Eigen::Vector3d& target_m, const Eigen::Vector3d& feedforward_mps,
-                       double dt_s) override {
+  Eigen::Vector3d step(const Eigen::Vector3d& target_m, const Eigen::Vector3d& feedforward_mps, double dt_s) override {
     // Carry the aircraft along with the formation first, so the target (where it should be at the
     // end of this tick) is compared with where it would be without correction.
     position_m_ += feedforward_mps * dt_s;

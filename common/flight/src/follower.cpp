@@ -5,8 +5,14 @@ namespace upwash::flight {
 Follower::Follower(std::string id, const aero::AircraftParams& params, const Eigen::Vector3d& start_rel_m,
                    std::unique_ptr<Autopilot> autopilot, double noise_std, std::uint64_t noise_seed,
                    const LeaderPath& leader, const aero::AircraftParams& leader_params)
-    : id_(std::move(id)), params_(params), leader_params_(leader_params), x_rel_m_(start_rel_m.x()),
-      autopilot_(std::move(autopilot)), noise_std_(noise_std), rng_(noise_seed), leader_(leader) {
+    : id_(std::move(id)),
+      params_(params),
+      leader_params_(leader_params),
+      x_rel_m_(start_rel_m.x()),
+      autopilot_(std::move(autopilot)),
+      noise_std_(noise_std),
+      rng_(noise_seed),
+      leader_(leader) {
   const aero::AircraftPose lp = leader_.pose_at(0.0);
   autopilot_->reset(aero::body_to_world(lp, leader_params_.alpha_rad, start_rel_m));
   yaw_rad_ = lp.yaw_rad;
@@ -26,8 +32,8 @@ double Follower::measure(double true_delta_cd) {
 void Follower::step(const Eigen::Vector2d& command_yz_m, double t_next_s, double dt_s) {
   const aero::AircraftPose now = leader_.pose_at(t_next_s - dt_s);
   const aero::AircraftPose next = leader_.pose_at(t_next_s);
-  const Eigen::Vector3d target =
-      aero::body_to_world(next, leader_params_.alpha_rad, Eigen::Vector3d(x_rel_m_, command_yz_m.x(), command_yz_m.y()));
+  const Eigen::Vector3d target = aero::body_to_world(next, leader_params_.alpha_rad,
+                                                     Eigen::Vector3d(x_rel_m_, command_yz_m.x(), command_yz_m.y()));
   const Eigen::Vector3d leader_velocity_mps = (next.position_m - now.position_m) / dt_s;
   autopilot_->step(target, leader_velocity_mps, dt_s);
   yaw_rad_ = next.yaw_rad;  // a follower flies parallel to its leader

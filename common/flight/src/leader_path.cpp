@@ -21,7 +21,9 @@ class StraightPath final : public LeaderPath {
 class MeanderPath final : public LeaderPath {
  public:
   MeanderPath(double speed_mps, double altitude_m, double amplitude_m, double period_s)
-      : speed_mps_(speed_mps), altitude_m_(altitude_m), amplitude_m_(amplitude_m),
+      : speed_mps_(speed_mps),
+        altitude_m_(altitude_m),
+        amplitude_m_(amplitude_m),
         omega_rps_(2.0 * std::numbers::pi / period_s) {}
   aero::AircraftPose pose_at(double t_s) const override {
     const double y_m = amplitude_m_ * std::sin(omega_rps_ * t_s);

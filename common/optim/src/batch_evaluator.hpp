@@ -42,11 +42,11 @@ class BatchEvaluator {
   const std::vector<Point>* points_ = nullptr;
   std::vector<double>* results_ = nullptr;
   std::vector<std::exception_ptr> errors_;
-  std::size_t next_index_ = 0;   // guarded by mutex_
-  std::size_t finished_ = 0;     // guarded by mutex_
-  std::size_t batch_id_ = 0;     // guarded by mutex_
-  int busy_workers_ = 0;         // guarded by mutex_
-  bool stopping_ = false;        // guarded by mutex_
+  std::size_t next_index_ = 0;  // guarded by mutex_
+  std::size_t finished_ = 0;    // guarded by mutex_
+  std::size_t batch_id_ = 0;    // guarded by mutex_
+  int busy_workers_ = 0;        // guarded by mutex_
+  bool stopping_ = false;       // guarded by mutex_
 };
 
 }  // namespace upwash::optim::detail

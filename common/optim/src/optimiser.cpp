@@ -31,13 +31,11 @@ Point Bounds::clamped(Point x) const {
 
 void Bounds::validate() const {
   if (lower.empty()) throw std::invalid_argument("optim: bounds have no dimensions");
-  if (lower.size() != upper.size())
-    throw std::invalid_argument("optim: lower and upper bounds differ in size");
+  if (lower.size() != upper.size()) throw std::invalid_argument("optim: lower and upper bounds differ in size");
   for (std::size_t d = 0; d < lower.size(); ++d) {
     if (!std::isfinite(lower[d]) || !std::isfinite(upper[d]))
       throw std::invalid_argument("optim: bound " + std::to_string(d) + " is not finite");
-    if (lower[d] > upper[d])
-      throw std::invalid_argument("optim: lower > upper in dimension " + std::to_string(d));
+    if (lower[d] > upper[d]) throw std::invalid_argument("optim: lower > upper in dimension " + std::to_string(d));
   }
 }
 
@@ -50,22 +48,32 @@ bool better_fitness(double a, double b) {
 
 std::unique_ptr<Optimiser> make_optimiser(Algorithm algorithm) {
   switch (algorithm) {
-    case Algorithm::GA: return std::make_unique<GeneticAlgorithm>();
-    case Algorithm::PSO: return std::make_unique<ParticleSwarm>();
-    case Algorithm::PIO: return std::make_unique<PigeonInspired>();
-    case Algorithm::IPIO: return std::make_unique<ImprovedPigeonInspired>();
-    case Algorithm::Random: return std::make_unique<RandomSearch>();
+    case Algorithm::GA:
+      return std::make_unique<GeneticAlgorithm>();
+    case Algorithm::PSO:
+      return std::make_unique<ParticleSwarm>();
+    case Algorithm::PIO:
+      return std::make_unique<PigeonInspired>();
+    case Algorithm::IPIO:
+      return std::make_unique<ImprovedPigeonInspired>();
+    case Algorithm::Random:
+      return std::make_unique<RandomSearch>();
   }
   throw std::invalid_argument("optim: unknown algorithm");
 }
 
 std::string_view to_string(Algorithm algorithm) {
   switch (algorithm) {
-    case Algorithm::GA: return "ga";
-    case Algorithm::PSO: return "pso";
-    case Algorithm::PIO: return "pio";
-    case Algorithm::IPIO: return "ipio";
-    case Algorithm::Random: return "random";
+    case Algorithm::GA:
+      return "ga";
+    case Algorithm::PSO:
+      return "pso";
+    case Algorithm::PIO:
+      return "pio";
+    case Algorithm::IPIO:
+      return "ipio";
+    case Algorithm::Random:
+      return "random";
   }
   return "unknown";
 }

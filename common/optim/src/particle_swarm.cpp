@@ -9,8 +9,7 @@
 namespace upwash::optim {
 
 ParticleSwarm::ParticleSwarm(ParticleSwarmParams params) : params_(params) {
-  if (!(params_.max_velocity_fraction > 0.0))
-    throw std::invalid_argument("pso: max_velocity_fraction must be > 0");
+  if (!(params_.max_velocity_fraction > 0.0)) throw std::invalid_argument("pso: max_velocity_fraction must be > 0");
 }
 
 Result ParticleSwarm::minimise(const Problem& problem, const RunSettings& settings) const {

@@ -15,15 +15,14 @@ namespace {
 void validate_flock(const PigeonFlockParams& p) {
   if (p.landmark_iterations < 0) throw std::invalid_argument("pio: landmark_iterations must be >= 0");
   if (p.min_landmark_flock < 1) throw std::invalid_argument("pio: min_landmark_flock must be >= 1");
-  if (!(p.initial_velocity_fraction >= 0.0))
-    throw std::invalid_argument("pio: initial_velocity_fraction must be >= 0");
+  if (!(p.initial_velocity_fraction >= 0.0)) throw std::invalid_argument("pio: initial_velocity_fraction must be >= 0");
 }
 
 // What distinguishes IPIO from PIO in the map-and-compass phase.
 struct MapCompassRule {
-  bool improved = false;             // false: PIO (constant lambda, eq. (26b)); true: IPIO (eqs. (28), (29))
-  double constant_lambda = 0.4;      // PIO
-  IpioParams ipio;                   // IPIO
+  bool improved = false;         // false: PIO (constant lambda, eq. (26b)); true: IPIO (eqs. (28), (29))
+  double constant_lambda = 0.4;  // PIO
+  IpioParams ipio;               // IPIO
 };
 
 Result run_pigeons(const std::string& name, const Problem& problem, const RunSettings& settings,
@@ -181,15 +180,13 @@ std::vector<double> sine_chaos_map_compass_factors(double lambda0, double tau_mi
   double lambda = lambda0;
   for (int t = 1; t <= t_max; ++t) {
     const double tau = tau_max - t * (tau_max - tau_min) / t_max;  // eq. (28), second line
-    lambda = tau * std::sin(std::numbers::pi * lambda);           // eq. (28), first line
+    lambda = tau * std::sin(std::numbers::pi * lambda);            // eq. (28), first line
     lambdas.push_back(lambda);
   }
   return lambdas;
 }
 
-int landmark_flock_size(int previous, int min_flock) {
-  return std::min(previous, std::max(min_flock, previous / 2));
-}
+int landmark_flock_size(int previous, int min_flock) { return std::min(previous, std::max(min_flock, previous / 2)); }
 
 std::vector<double> positive_fitness(const std::vector<double>& fitness) {
   double lowest = std::numeric_limits<double>::infinity();

@@ -31,8 +31,7 @@ int worker_count(const RunSettings& settings) {
 
 }  // namespace
 
-SearchRun::SearchRun(std::string algorithm, const Problem& problem, const RunSettings& settings,
-                     int min_population)
+SearchRun::SearchRun(std::string algorithm, const Problem& problem, const RunSettings& settings, int min_population)
     : problem_(validated(problem, settings, min_population)),
       settings_(settings),
       evaluator_(problem.fitness, worker_count(settings)) {
@@ -45,8 +44,7 @@ std::vector<double> SearchRun::evaluate_generation(int iteration, const std::str
   return evaluate_generation(iteration, phase, points, std::vector<std::optional<double>>(points.size()));
 }
 
-std::vector<double> SearchRun::evaluate_generation(int iteration, const std::string& phase,
-                                                   std::vector<Point>& points,
+std::vector<double> SearchRun::evaluate_generation(int iteration, const std::string& phase, std::vector<Point>& points,
                                                    const std::vector<std::optional<double>>& known) {
   for (auto& p : points) p = problem_.bounds.clamped(std::move(p));
 

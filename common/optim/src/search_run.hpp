@@ -14,8 +14,7 @@ namespace upwash::optim::detail {
 class SearchRun {
  public:
   /// Validates problem and settings (throws std::invalid_argument) and starts the pool.
-  SearchRun(std::string algorithm, const Problem& problem, const RunSettings& settings,
-            int min_population = 1);
+  SearchRun(std::string algorithm, const Problem& problem, const RunSettings& settings, int min_population = 1);
 
   /// Evaluates `points` (clamped into the box first) as iteration `iteration`,
   /// updates the best, appends history and record, calls progress. Returns the fitness.

@@ -51,7 +51,8 @@ int parse_int(std::string_view text) {
 
 std::uint64_t parse_uint(std::string_view text) {
   std::uint64_t value = 0;
-  if (!parse_all(text, value)) throw std::invalid_argument("expected a whole number >= 0, got '" + std::string(text) + "'");
+  if (!parse_all(text, value))
+    throw std::invalid_argument("expected a whole number >= 0, got '" + std::string(text) + "'");
   return value;
 }
 

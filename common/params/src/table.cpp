@@ -17,7 +17,8 @@ double parse_length(const std::string& text, double span_m) {
   try {
     v = parse_double(t);
   } catch (const std::invalid_argument& e) {
-    if (std::string(e.what()).rfind("must be finite", 0) == 0) throw std::invalid_argument("must be finite, got '" + text + "'");
+    if (std::string(e.what()).rfind("must be finite", 0) == 0)
+      throw std::invalid_argument("must be finite, got '" + text + "'");
     throw std::invalid_argument(refused);
   }
   return spans ? v * span_m : v;
@@ -27,9 +28,12 @@ namespace detail {
 
 std::string bound_text(Bound bound) {
   switch (bound) {
-    case Bound::Positive: return "> 0";
-    case Bound::NonNegative: return ">= 0";
-    case Bound::Any: break;
+    case Bound::Positive:
+      return "> 0";
+    case Bound::NonNegative:
+      return ">= 0";
+    case Bound::Any:
+      break;
   }
   return "";
 }
@@ -51,9 +55,11 @@ std::vector<double> numbers(const Value& v, Entries entries, const Context& cont
     std::string where(1, '[');
     where.append(std::to_string(i)).push_back(']');
     const bool lengths = entries == Entries::Lengths;
-    if (!v.items[i]) throw RowError(where, lengths ? "expected a length (metres, or spans as '2.4b')" : "expected a number");
+    if (!v.items[i])
+      throw RowError(where, lengths ? "expected a length (metres, or spans as '2.4b')" : "expected a number");
     try {
-      out.push_back(lengths ? parse_length(*v.items[i], context.span_m ? *context.span_m : 0.0) : parse_double(*v.items[i]));
+      out.push_back(lengths ? parse_length(*v.items[i], context.span_m ? *context.span_m : 0.0)
+                            : parse_double(*v.items[i]));
     } catch (const std::invalid_argument& e) {
       throw RowError(where, e.what());
     }

@@ -13,14 +13,16 @@ namespace upwash::service {
 ServiceCli::ServiceCli(std::string program, const std::string& description)
     : program_(std::move(program)), app_(program_ + ": " + description, program_) {
   app_.set_version_flag("--version", program::version_text(program_), "print the version, DDS vendor and git revision");
-  app_.add_option("--scenario", scenario_path_, "scenario YAML (deploy/scenarios/*.yaml), the same for every process of the run")
+  app_.add_option("--scenario", scenario_path_,
+                  "scenario YAML (deploy/scenarios/*.yaml), the same for every process of the run")
       ->required();
   app_.add_option("--domain", domain_, "DDS domain id 0.." + std::to_string(dds::kMaxDomainId) + ", one per run")
       ->capture_default_str()
       ->check(CLI::Range(0, static_cast<int>(dds::kMaxDomainId)));
-  app_.footer("Exit codes: 0 clean run or SIGINT/SIGTERM, 1 runtime failure, 2 bad arguments or scenario.\n"
-              "The DDS vendor profile in " + std::string(dds::vendor_profile_variable()) +
-              " is honoured. Protocol: docs/PROTOCOL.md.");
+  app_.footer(
+      "Exit codes: 0 clean run or SIGINT/SIGTERM, 1 runtime failure, 2 bad arguments or scenario.\n"
+      "The DDS vendor profile in " +
+      std::string(dds::vendor_profile_variable()) + " is honoured. Protocol: docs/PROTOCOL.md.");
 }
 
 int ServiceCli::run(int argc, char** argv, const std::function<int(const ServiceContext&)>& body) {

@@ -4,14 +4,22 @@ namespace upwash::service {
 
 std::string_view describe(Invalid reason) noexcept {
   switch (reason) {
-    case Invalid::non_finite: return "non-finite value";
-    case Invalid::unknown_id: return "id not in the scenario";
-    case Invalid::unsolicited: return "reply to a request never sent";
-    case Invalid::past_tick: return "tick from the past";
-    case Invalid::future_tick: return "tick too far ahead";
-    case Invalid::mismatch: return "disagrees with the scenario";
-    case Invalid::refused: return "error status";
-    case Invalid::late: return "too late";
+    case Invalid::non_finite:
+      return "non-finite value";
+    case Invalid::unknown_id:
+      return "id not in the scenario";
+    case Invalid::unsolicited:
+      return "reply to a request never sent";
+    case Invalid::past_tick:
+      return "tick from the past";
+    case Invalid::future_tick:
+      return "tick too far ahead";
+    case Invalid::mismatch:
+      return "disagrees with the scenario";
+    case Invalid::refused:
+      return "error status";
+    case Invalid::late:
+      return "too late";
   }
   return "invalid";
 }

@@ -16,11 +16,16 @@ std::string follower_partition(std::string_view follower_id) {
 
 std::string_view executable_name(Program program) noexcept {
   switch (program) {
-    case Program::recorder: return "upwash-recorder";
-    case Program::wake: return "upwash-wake";
-    case Program::esc: return "upwash-esc";
-    case Program::uav: return "upwash-uav";
-    case Program::clock: return "upwash-clock";
+    case Program::recorder:
+      return "upwash-recorder";
+    case Program::wake:
+      return "upwash-wake";
+    case Program::esc:
+      return "upwash-esc";
+    case Program::uav:
+      return "upwash-uav";
+    case Program::clock:
+      return "upwash-clock";
   }
   return {};
 }
@@ -34,9 +39,11 @@ std::vector<ProcessSpec> process_table(const config::Scenario& sc, int shards) {
   table.push_back({std::string(kRecorderName), Program::recorder, {}, true});
   for (int i = 0; i < shards; ++i)
     table.push_back({wake_name(i), Program::wake, {"--shard", std::to_string(i), "--shards", shard_count}, false});
-  for (const config::FollowerSpec& f : sc.followers) table.push_back({esc_name(f.id), Program::esc, {"--id", f.id}, false});
+  for (const config::FollowerSpec& f : sc.followers)
+    table.push_back({esc_name(f.id), Program::esc, {"--id", f.id}, false});
   table.push_back({uav_name(sc.leader.id), Program::uav, {"--id", sc.leader.id}, false});
-  for (const config::FollowerSpec& f : sc.followers) table.push_back({uav_name(f.id), Program::uav, {"--id", f.id}, false});
+  for (const config::FollowerSpec& f : sc.followers)
+    table.push_back({uav_name(f.id), Program::uav, {"--id", f.id}, false});
   table.push_back({std::string(kClockName), Program::clock, {"--shards", shard_count}, false});
   return table;
 }

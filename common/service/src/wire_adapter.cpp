@@ -44,7 +44,9 @@ void to_message(const aero::AircraftPose& pose, const Eigen::Vector3d& velocity_
   msg.vz_mps = velocity_mps.z();
 }
 
-aero::AircraftPose from_message(const dds::Pose& msg) { return {Eigen::Vector3d(msg.x_m, msg.y_m, msg.z_m), msg.yaw_rad}; }
+aero::AircraftPose from_message(const dds::Pose& msg) {
+  return {Eigen::Vector3d(msg.x_m, msg.y_m, msg.z_m), msg.yaw_rad};
+}
 
 void to_message(const aero::AircraftPose& pose, dds::DragRequest& msg) {
   msg.x_m = pose.position_m.x();
@@ -74,7 +76,9 @@ void to_message(const Eigen::Vector3d& relative_m, double cost, const aero::Indu
   msg.delta_cl = truth.delta_cl;
 }
 
-esc::Sample from_message(const dds::DragSample& msg) { return {msg.t_s, esc::Vec2(msg.rel_y_m, msg.rel_z_m), msg.cost}; }
+esc::Sample from_message(const dds::DragSample& msg) {
+  return {msg.t_s, esc::Vec2(msg.rel_y_m, msg.rel_z_m), msg.cost};
+}
 
 void to_message(const esc::Vec2& command_m, dds::EscCommand& msg) {
   msg.rel_y_m = command_m.x();

@@ -14,7 +14,9 @@ Optimum find_optimum(const aero::WakeModel& model, const aero::AircraftParams& l
   };
   // Grid: 0.025 b cells, fine enough that the basin of the optimum (about 0.5 b wide) holds many.
   constexpr int kNy = 121, kNz = 81;
-  struct Cell { double f, y, z; };
+  struct Cell {
+    double f, y, z;
+  };
   std::vector<Cell> cells;
   cells.reserve(kNy * kNz);
   for (int i = 0; i < kNy; ++i)
@@ -23,7 +25,8 @@ Optimum find_optimum(const aero::WakeModel& model, const aero::AircraftParams& l
       const double z = -b + 2.0 * b * j / (kNz - 1);
       cells.push_back({cost(y, z), y, z});
     }
-  std::partial_sort(cells.begin(), cells.begin() + 4, cells.end(), [](const Cell& a, const Cell& c) { return a.f < c.f; });
+  std::partial_sort(cells.begin(), cells.begin() + 4, cells.end(),
+                    [](const Cell& a, const Cell& c) { return a.f < c.f; });
 
   Cell best = cells.front();
   for (int c = 0; c < 4; ++c) {  // refine the best few cells; keep the lowest
@@ -44,7 +47,8 @@ Optimum find_optimum(const aero::WakeModel& model, const aero::AircraftParams& l
     }
     if (cur.f < best.f) best = cur;
   }
-  const aero::InducedCoefficients at = model.follower_coefficients(leader, follower, Eigen::Vector3d(x_m, best.y, best.z));
+  const aero::InducedCoefficients at =
+      model.follower_coefficients(leader, follower, Eigen::Vector3d(x_m, best.y, best.z));
   return {best.y, best.z, at.delta_cd, at.delta_cl, -100.0 * at.delta_cd / follower.own_induced_drag()};
 }
 

@@ -38,18 +38,20 @@ RunFolderWriter::RunFolderWriter(const std::filesystem::path& dir, const config:
   if (ec) throw std::runtime_error(dir.string() + ": cannot be created: " + ec.message());
   std::ofstream(dir / "scenario.yaml") << config::to_yaml(scenario);
   poses_ = std::make_unique<File>(dir / "poses.csv", "tick,t,id,x,y,z,yaw");
-  samples_ = std::make_unique<File>(dir / "drag_samples.csv", "tick,t,id,rel_x,rel_y,rel_z,cost,delta_cd_true,delta_cl");
+  samples_ =
+      std::make_unique<File>(dir / "drag_samples.csv", "tick,t,id,rel_x,rel_y,rel_z,cost,delta_cd_true,delta_cl");
   commands_ = std::make_unique<File>(dir / "esc_commands.csv", "tick,id,rel_y,rel_z");
   states_ = std::make_unique<File>(dir / "esc_state.csv", "tick,id,centre_y,centre_z,g1,g2,h11,h22,p11,p22,p33,p44");
   if (kind == RunKind::Distributed)
-    replies_ = std::make_unique<File>(dir / "drag_replies.csv", "tick,follower_id,request_id,delta_cl,delta_cd,status,shard");
+    replies_ =
+        std::make_unique<File>(dir / "drag_replies.csv", "tick,follower_id,request_id,delta_cl,delta_cd,status,shard");
 }
 
 RunFolderWriter::~RunFolderWriter() = default;
 
 void RunFolderWriter::on_pose(const PoseRecord& r) {
-  std::fprintf(poses_->handle, "%llu,%.17g,%s,%.17g,%.17g,%.17g,%.17g\n", static_cast<unsigned long long>(r.tick), r.t_s,
-               r.id.c_str(), r.position_m.x(), r.position_m.y(), r.position_m.z(), r.yaw_rad);
+  std::fprintf(poses_->handle, "%llu,%.17g,%s,%.17g,%.17g,%.17g,%.17g\n", static_cast<unsigned long long>(r.tick),
+               r.t_s, r.id.c_str(), r.position_m.x(), r.position_m.y(), r.position_m.z(), r.yaw_rad);
 }
 
 void RunFolderWriter::on_sample(const SampleRecord& r) {
@@ -92,15 +94,16 @@ void write_aircraft(const std::filesystem::path& dir, const std::vector<Aircraft
   }
 }
 
-void write_summary(const std::filesystem::path& dir, const std::string& vendor, const std::vector<ProcessRecord>& processes,
-                   const config::Scenario& sc, const RunResult& result) {
+void write_summary(const std::filesystem::path& dir, const std::string& vendor,
+                   const std::vector<ProcessRecord>& processes, const config::Scenario& sc, const RunResult& result) {
   nlohmann::json j;
   j["scenario"] = sc.name;
   j["vendor"] = vendor;
   j["ticks"] = result.ticks;
   j["dt_s"] = sc.dt_s;
   j["processes"] = nlohmann::json::array();
-  for (const ProcessRecord& p : processes) j["processes"].push_back({{"name", p.name}, {"pid", p.pid}, {"exit_code", p.exit_code}});
+  for (const ProcessRecord& p : processes)
+    j["processes"].push_back({{"name", p.name}, {"pid", p.pid}, {"exit_code", p.exit_code}});
   const double b = sc.leader.aircraft.span_m;
   j["followers"] = nlohmann::json::object();
   for (const FollowerResult& f : result.followers) {

@@ -51,8 +51,8 @@ RunResult RunTally::finish(std::uint64_t ticks) {
                                                  scenario_.followers[i].aircraft.own_induced_drag()
                                            : 0.0;
     if (have_optima_)
-      r.metrics = convergence_metrics(f.track, Eigen::Vector2d(r.optimum.y_m, r.optimum.z_m), b,
-                                      scenario_.converge_radius_b);
+      r.metrics =
+          convergence_metrics(f.track, Eigen::Vector2d(r.optimum.y_m, r.optimum.z_m), b, scenario_.converge_radius_b);
     if (keep_tracks_) r.track = std::move(f.track);
   }
   return {std::move(results_), ticks};

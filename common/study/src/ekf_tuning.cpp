@@ -16,7 +16,8 @@ TuningSpace TuningSpace::centred_on(const esc::NewtonRaphsonParams& nr) {
   for (int i = 0; i < 4; ++i) space.q_centre_log10[i] = std::log10(filter.q_diag[i]);
   double sum_log = 0.0;
   for (double r : filter.r_diag) sum_log += std::log10(r);
-  space.r_centre_log10 = filter.r_diag.empty() ? space.r_centre_log10 : sum_log / static_cast<double>(filter.r_diag.size());
+  space.r_centre_log10 =
+      filter.r_diag.empty() ? space.r_centre_log10 : sum_log / static_cast<double>(filter.r_diag.size());
   space.r_entries = filter.differences;
   return space;
 }
@@ -54,7 +55,8 @@ optim::Point TuningSpace::encode(const NoiseCovariances& c) const {
   };
   optim::Point x;
   for (int i = 0; i < 4; ++i) x.push_back(log_of(c.q_diag[i]));
-  for (int n = 0; n < r_entries; ++n) x.push_back(log_of(c.r_diag[c.r_diag.size() == 1 ? 0 : static_cast<std::size_t>(n)]));
+  for (int n = 0; n < r_entries; ++n)
+    x.push_back(log_of(c.r_diag[c.r_diag.size() == 1 ? 0 : static_cast<std::size_t>(n)]));
   return x;
 }
 
@@ -66,7 +68,9 @@ std::vector<std::string> TuningSpace::dimension_names() const {
 
 TuningProblem::TuningProblem(const config::Scenario& base, CostSource source, TuningFitnessSettings settings)
     : TuningProblem(base, source,
-                    base.followers.empty() ? TuningSpace{} : TuningSpace::centred_on(base.followers.front().controller.params<esc::NewtonRaphsonParams>()),
+                    base.followers.empty()
+                        ? TuningSpace{}
+                        : TuningSpace::centred_on(base.followers.front().controller.params<esc::NewtonRaphsonParams>()),
                     std::move(settings)) {}
 
 TuningProblem::TuningProblem(const config::Scenario& base, CostSource source, TuningSpace space,
@@ -79,8 +83,8 @@ TuningProblem::TuningProblem(const config::Scenario& base, CostSource source, Tu
   tuned.controller.choose<esc::NewtonRaphsonParams>();
   const esc::NewtonRaphsonFilter::Config& filter = tuned.controller.params<esc::NewtonRaphsonParams>().filter;
   if (space_.r_entries != filter.differences)
-    throw std::invalid_argument("tune: the box has " + std::to_string(space_.r_entries) + " R entries but nr.differences is " +
-                                std::to_string(filter.differences));
+    throw std::invalid_argument("tune: the box has " + std::to_string(space_.r_entries) +
+                                " R entries but nr.differences is " + std::to_string(filter.differences));
   const double side = tuned.start_m.y() >= 0.0 ? 1.0 : -1.0;
   scenario_.followers.clear();
   for (std::size_t i = 0; i < settings_.starts_b.size(); ++i) {
@@ -185,8 +189,10 @@ std::vector<int> bound_contacts(const optim::Bounds& bounds, const optim::Point&
   std::vector<int> contact(x.size(), 0);
   for (std::size_t d = 0; d < x.size() && d < bounds.dimensions(); ++d) {
     const double margin = tolerance * (bounds.upper[d] - bounds.lower[d]);
-    if (x[d] <= bounds.lower[d] + margin) contact[d] = -1;
-    else if (x[d] >= bounds.upper[d] - margin) contact[d] = +1;
+    if (x[d] <= bounds.lower[d] + margin)
+      contact[d] = -1;
+    else if (x[d] >= bounds.upper[d] - margin)
+      contact[d] = +1;
   }
   return contact;
 }

@@ -37,7 +37,10 @@ class UniformStream {
 class EnvelopeMonitor final : public sim::RunObserver {
  public:
   EnvelopeMonitor(const config::Scenario& sc, int path_every_ticks, double tolerance_m)
-      : scenario_(sc), every_(path_every_ticks), tolerance_m_(tolerance_m), span_m_(sc.leader.aircraft.span_m),
+      : scenario_(sc),
+        every_(path_every_ticks),
+        tolerance_m_(tolerance_m),
+        span_m_(sc.leader.aircraft.span_m),
         followers_(sc.followers.size()) {
     for (std::size_t i = 0; i < sc.followers.size(); ++i) followers_[i].id = sc.followers[i].id;
   }

@@ -49,17 +49,17 @@ StudyContext::StudyContext(const config::Scenario& scenario, CostSource source, 
                          (scenario.followers[same].start_m.y() >= 0.0 ? 1 : -1) == side &&
                          same_aircraft(scenario.followers[same].aircraft, f.aircraft)))
       ++same;
-    optima_.push_back(same < i ? optima_[same]
-                               : sim::find_optimum(*model_, leader, f.aircraft, f.start_m.x(), side));
+    optima_.push_back(same < i ? optima_[same] : sim::find_optimum(*model_, leader, f.aircraft, f.start_m.x(), side));
   }
   if (source_ != CostSource::Table) return;
 
   const double x0 = scenario.followers.front().start_m.x();
   for (const config::FollowerSpec& f : scenario.followers)
     if (f.start_m.x() != x0)
-      throw std::invalid_argument("study: a cost table holds the leader's wake at one x, but the followers fly at x = " +
-                                  std::to_string(x0 / b) + " b and " + std::to_string(f.start_m.x() / b) +
-                                  " b (one would fly in the other's wake): use the wake model");
+      throw std::invalid_argument(
+          "study: a cost table holds the leader's wake at one x, but the followers fly at x = " +
+          std::to_string(x0 / b) + " b and " + std::to_string(f.start_m.x() / b) +
+          " b (one would fly in the other's wake): use the wake model");
   // One table per distinct aircraft, spanning the union of its followers' envelope boxes in |y|, z.
   tables_.resize(scenario.followers.size());
   for (std::size_t i = 0; i < scenario.followers.size(); ++i) {
@@ -101,8 +101,7 @@ sim::RunOptions StudyContext::run_options() const {
 
 double StudyContext::delta_cd(std::size_t index, const Eigen::Vector3d& relative_m) const {
   if (source_ == CostSource::Table) return tables_.at(index)->delta_cd(std::abs(relative_m.y()), relative_m.z());
-  return model_
-      ->follower_coefficients(scenario_.leader.aircraft, scenario_.followers.at(index).aircraft, relative_m)
+  return model_->follower_coefficients(scenario_.leader.aircraft, scenario_.followers.at(index).aircraft, relative_m)
       .delta_cd;
 }
 

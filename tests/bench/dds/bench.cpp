@@ -75,7 +75,7 @@ std::size_t cdr_size(std::size_t id_chars, std::size_t fixed_bytes) {
   const std::size_t string_bytes = 4 + id_chars + 1;
   return 4 + (string_bytes + 7) / 8 * 8 + fixed_bytes;
 }
-constexpr std::size_t kDragRequestFixedBytes = 6 * 8;      // tick, request_id, x, y, z, yaw
+constexpr std::size_t kDragRequestFixedBytes = 6 * 8;        // tick, request_id, x, y, z, yaw
 constexpr std::size_t kDragReplyFixedBytes = 4 * 8 + 2 * 4;  // tick, request_id, dCL, dCD, status, shard
 
 std::string join(const std::vector<std::string>& items, const char* separator = ",") {
@@ -88,8 +88,8 @@ std::string join(const std::vector<std::string>& items, const char* separator = 
 class Context {
  public:
   explicit Context(const Options& options) : options_(options) {
-    std::string pattern = (options.temp_dir.empty() ? fs::temp_directory_path().string() : options.temp_dir) +
-                          "/upwash-dds-bench.XXXXXX";
+    std::string pattern =
+        (options.temp_dir.empty() ? fs::temp_directory_path().string() : options.temp_dir) + "/upwash-dds-bench.XXXXXX";
     if (mkdtemp(pattern.data()) == nullptr) throw std::runtime_error("cannot make a folder under " + pattern);
     dir_ = pattern;
   }
@@ -167,19 +167,19 @@ std::string write_scenario(const Context& ctx, const std::string& base_path, int
 }
 
 json summary_json(const LatencySummary& s) {
-  return {{"samples", s.samples}, {"p50_us", s.p50_us}, {"p90_us", s.p90_us}, {"p99_us", s.p99_us},
-          {"max_us", s.max_us},   {"mean_us", s.mean_us}};
+  return {{"samples", s.samples}, {"p50_us", s.p50_us}, {"p90_us", s.p90_us},
+          {"p99_us", s.p99_us},   {"max_us", s.max_us}, {"mean_us", s.mean_us}};
 }
 
 /// One request/reply measurement: which server, who asks, for how long.
 struct RequestReplySetup {
-  std::string label;                      ///< "raw_rtt", "rtt", "raw_rps_8", "rps_64", ...
-  bool raw = false;                       ///< the echo peer instead of upwash-wake
+  std::string label;  ///< "raw_rtt", "rtt", "raw_rps_8", "rps_64", ...
+  bool raw = false;   ///< the echo peer instead of upwash-wake
   std::string scenario_path;
-  std::vector<std::string> askers;        ///< followers that ask
-  std::vector<std::string> idle_aircraft; ///< posed (by client 0) but not asking: the leader, ...
+  std::vector<std::string> askers;         ///< followers that ask
+  std::vector<std::string> idle_aircraft;  ///< posed (by client 0) but not asking: the leader, ...
   int client_processes = 1;
-  std::uint64_t max_samples = 0;          ///< stop after this many round trips; 0: after --seconds
+  std::uint64_t max_samples = 0;  ///< stop after this many round trips; 0: after --seconds
 };
 
 /// Starts the server and the clients, lets them warm up, records a window, stops them all.
@@ -187,8 +187,10 @@ json measure_request_reply(Context& ctx, const RequestReplySetup& setup) {
   const Options& o = ctx.options();
   const int domain = ctx.next_domain();
   const std::string d = std::to_string(domain);
-  json result = {{"domain", domain}, {"server", setup.raw ? "echo" : "upwash-wake"},
-                 {"followers", setup.askers.size()}, {"load_1m_before", load_average()[0]}};
+  json result = {{"domain", domain},
+                 {"server", setup.raw ? "echo" : "upwash-wake"},
+                 {"followers", setup.askers.size()},
+                 {"load_1m_before", load_average()[0]}};
 
   ProcessOptions server;
   server.name = setup.raw ? "echo" : "wake/0";
@@ -228,8 +230,17 @@ json measure_request_reply(Context& ctx, const RequestReplySetup& setup) {
     ProcessOptions client;
     client.name = "client-" + std::to_string(p);
     client.program = o.peer;
-    client.args = {"client", "--domain", d, "--ask", join(asks), "--scenario", setup.scenario_path,
-                   "--name", "bench/client-" + std::to_string(p), "--resend-ms", std::to_string(o.resend_ms)};
+    client.args = {"client",
+                   "--domain",
+                   d,
+                   "--ask",
+                   join(asks),
+                   "--scenario",
+                   setup.scenario_path,
+                   "--name",
+                   "bench/client-" + std::to_string(p),
+                   "--resend-ms",
+                   std::to_string(o.resend_ms)};
     if (!poses.empty()) client.args.insert(client.args.end(), {"--pose", join(poses)});
     client.log_path = ctx.log_path(setup.label, client.name);
     client.pipe_stdin = client.pipe_stdout = true;
@@ -245,7 +256,8 @@ json measure_request_reply(Context& ctx, const RequestReplySetup& setup) {
   for (auto& client : clients) {
     const std::int64_t left_ns = std::max<std::int64_t>(ready_by_ns - monotonic_now_ns(), 0);
     const std::optional<std::string> line = client->read_line(milliseconds{left_ns / 1'000'000});
-    if (!line || *line != protocol::kReady) fail("no first reply within " + std::to_string(o.ready_timeout_s) + " s", *client);
+    if (!line || *line != protocol::kReady)
+      fail("no first reply within " + std::to_string(o.ready_timeout_s) + " s", *client);
   }
   const std::int64_t from_ns = monotonic_now_ns() + s_to_ns(o.warmup_s);
   const std::int64_t until_ns = from_ns + s_to_ns(setup.max_samples > 0 ? 120.0 : o.seconds);
@@ -260,7 +272,8 @@ json measure_request_reply(Context& ctx, const RequestReplySetup& setup) {
     double server_s = 0.0, clients_s = 0.0, sink_s = 0.0;
   };
   const auto read_cpu = [&] {
-    CpuReading r{monotonic_now_ns(), machine_cpu(), server_process.cpu_s(), 0.0, reply_sink ? reply_sink->cpu_s() : 0.0};
+    CpuReading r{monotonic_now_ns(), machine_cpu(), server_process.cpu_s(), 0.0,
+                 reply_sink ? reply_sink->cpu_s() : 0.0};
     for (auto& client : clients) r.clients_s += client->cpu_s();
     return r;
   };
@@ -273,7 +286,8 @@ json measure_request_reply(Context& ctx, const RequestReplySetup& setup) {
   std::int64_t stopped_ns = 0;
   for (auto& client : clients) {
     const std::int64_t left_ns = until_ns - monotonic_now_ns() + s_to_ns(30.0);
-    const std::optional<std::string> line = client->read_line(milliseconds{std::max<std::int64_t>(left_ns, 0) / 1'000'000});
+    const std::optional<std::string> line =
+        client->read_line(milliseconds{std::max<std::int64_t>(left_ns, 0) / 1'000'000});
     const std::string prefix = std::string(protocol::kResult) + " ";
     if (!line || line->rfind(prefix, 0) != 0) fail("no result", *client);
     if (cpu_end.at_ns == 0) cpu_end = read_cpu();
@@ -301,8 +315,8 @@ json measure_request_reply(Context& ctx, const RequestReplySetup& setup) {
   result["replies_per_s"] = window_s > 0 ? static_cast<double>(replies_in_window) / window_s : 0.0;
   const double cpu_window_s = static_cast<double>(cpu_end.at_ns - cpu_start.at_ns) / 1e9;
   const auto cores = [&](double used_s) { return cpu_window_s > 0 ? used_s / cpu_window_s : 0.0; };
-  const double ours_cores = cores(cpu_end.server_s - cpu_start.server_s) + cores(cpu_end.clients_s - cpu_start.clients_s) +
-                            cores(cpu_end.sink_s - cpu_start.sink_s);
+  const double ours_cores = cores(cpu_end.server_s - cpu_start.server_s) +
+                            cores(cpu_end.clients_s - cpu_start.clients_s) + cores(cpu_end.sink_s - cpu_start.sink_s);
   const double machine_busy = busy_fraction(cpu_start.machine, cpu_end.machine);
   result["cpu"] = {{"server_cores", cores(cpu_end.server_s - cpu_start.server_s)},
                    {"clients_cores", cores(cpu_end.clients_s - cpu_start.clients_s)},
@@ -310,14 +324,16 @@ json measure_request_reply(Context& ctx, const RequestReplySetup& setup) {
                    {"machine_busy", machine_busy},
                    {"others_cores", std::max(0.0, machine_busy * cpu_count() - ours_cores)},
                    {"steal", steal_fraction(cpu_start.machine, cpu_end.machine)},
-                   {"server_cpu_us_per_reply",
-                    replies_in_window > 0 ? (cpu_end.server_s - cpu_start.server_s) * 1e6 / static_cast<double>(replies_in_window) : 0.0}};
+                   {"server_cpu_us_per_reply", replies_in_window > 0 ? (cpu_end.server_s - cpu_start.server_s) * 1e6 /
+                                                                           static_cast<double>(replies_in_window)
+                                                                     : 0.0}};
   result["resends"] = resends;
   result["stale_replies"] = stale;
   result["bad_status"] = bad_status;
   result["server_exit_code"] = server_exit;
   result["load_1m_after"] = load_average()[0];
-  if (bad_status > 0) throw MeasurementError(setup.label + ": " + std::to_string(bad_status) + " replies with an error status");
+  if (bad_status > 0)
+    throw MeasurementError(setup.label + ": " + std::to_string(bad_status) + " replies with an error status");
   return result;
 }
 
@@ -329,7 +345,9 @@ json measure_lockstep(Context& ctx) {
   const int domain = ctx.next_domain();
   const std::string d = std::to_string(domain);
   const fs::path out = ctx.dir() / "lockstep-run";
-  json result = {{"domain", domain}, {"scenario", o.lockstep_scenario}, {"ticks", sc.ticks()},
+  json result = {{"domain", domain},
+                 {"scenario", o.lockstep_scenario},
+                 {"ticks", sc.ticks()},
                  {"load_1m_before", load_average()[0]}};
 
   std::vector<ProcessOptions> plan;
@@ -368,7 +386,8 @@ json measure_lockstep(Context& ctx) {
   std::vector<ProgressPoint> progress;
   for (const Process::TimedLine& line : lines) {
     unsigned long done = 0, total = 0;
-    if (std::sscanf(line.text.c_str(), "progress %lu/%lu", &done, &total) == 2) progress.push_back({line.arrival_ns, done});
+    if (std::sscanf(line.text.c_str(), "progress %lu/%lu", &done, &total) == 2)
+      progress.push_back({line.arrival_ns, done});
   }
   const std::int64_t clock_done_ns = monotonic_now_ns();
   const MachineCpu machine_end = machine_cpu();
@@ -386,8 +405,11 @@ json measure_lockstep(Context& ctx) {
     const bool stopped_by_bench = !code;
     if (!code) code = p->stop();
     all_zero &= *code == 0 && !stopped_by_bench;
-    exits.push_back({{"name", p->name()}, {"pid", p->pid()}, {"exit_code", *code},
-                     {"stopped_by_bench", stopped_by_bench}, {"cpu_s", p->cpu_s()}});
+    exits.push_back({{"name", p->name()},
+                     {"pid", p->pid()},
+                     {"exit_code", *code},
+                     {"stopped_by_bench", stopped_by_bench},
+                     {"cpu_s", p->cpu_s()}});
     cpu_total_s += p->cpu_s();
   }
   const double run_wall_s = static_cast<double>(clock_done_ns - start_ns) / 1e9;
@@ -406,13 +428,14 @@ json measure_lockstep(Context& ctx) {
   if (progress.size() >= 2 && progress.back().arrival_ns > progress.front().arrival_ns) {
     // Between the first and the last progress line: ticking only, no start-up or discovery.
     const double ticks = static_cast<double>(progress.back().done - progress.front().done);
-    result["ticks_per_s"] = ticks / (static_cast<double>(progress.back().arrival_ns - progress.front().arrival_ns) / 1e9);
+    result["ticks_per_s"] =
+        ticks / (static_cast<double>(progress.back().arrival_ns - progress.front().arrival_ns) / 1e9);
     result["progress_lines"] = progress.size();
   }
   if (completed) result["ticks_per_s_whole_run"] = static_cast<double>(sc.ticks()) / run_wall_s;
   if (!completed || !all_zero)
-    throw MeasurementError("lockstep: the run did not finish cleanly (" + exits.dump() + "); clock log: " +
-                           clock.log_tail());
+    throw MeasurementError("lockstep: the run did not finish cleanly (" + exits.dump() +
+                           "); clock log: " + clock.log_tail());
   if (!result.contains("ticks_per_s")) result["ticks_per_s"] = result["ticks_per_s_whole_run"];
   return result;
 }
@@ -468,8 +491,12 @@ json run_all(const Options& o) {
     const std::string label = raw ? "raw_rtt" : "rtt";
     if (!selected(o, label)) continue;
     attempt(label, [&] {
-      return measure_request_reply(ctx, {.label = label, .raw = raw, .scenario_path = rtt_scenario(),
-                                         .askers = {asker}, .idle_aircraft = idle, .client_processes = 1,
+      return measure_request_reply(ctx, {.label = label,
+                                         .raw = raw,
+                                         .scenario_path = rtt_scenario(),
+                                         .askers = {asker},
+                                         .idle_aircraft = idle,
+                                         .client_processes = 1,
                                          .max_samples = o.round_trips});
     });
   }
@@ -482,7 +509,10 @@ json run_all(const Options& o) {
         const config::Scenario generated = config::load_scenario(path);
         std::vector<std::string> askers;
         for (const config::FollowerSpec& f : generated.followers) askers.push_back(f.id);
-        return measure_request_reply(ctx, {.label = label, .raw = raw, .scenario_path = path, .askers = askers,
+        return measure_request_reply(ctx, {.label = label,
+                                           .raw = raw,
+                                           .scenario_path = path,
+                                           .askers = askers,
                                            .idle_aircraft = {generated.leader.id},
                                            .client_processes = o.client_processes});
       });
@@ -532,18 +562,19 @@ std::string number_or_dash(const json& value, const char* format) {
 }
 
 void print_table(const json& r, const Options& o) {
-  std::printf("upwash-dds-bench: vendor %s, %s CPUs, %.0f %% busy before the start, load average %.2f at start, "
-              "%.2f at end\n",
-              r["vendor"].get<std::string>().c_str(), r["cpus"].dump().c_str(),
-              100.0 * r["machine_busy_before"].get<double>(), r["load_avg_start"][0].get<double>(),
-              r["load_avg_end"][0].get<double>());
+  std::printf(
+      "upwash-dds-bench: vendor %s, %s CPUs, %.0f %% busy before the start, load average %.2f at start, "
+      "%.2f at end\n",
+      r["vendor"].get<std::string>().c_str(), r["cpus"].dump().c_str(), 100.0 * r["machine_busy_before"].get<double>(),
+      r["load_avg_start"][0].get<double>(), r["load_avg_end"][0].get<double>());
   std::printf("  %-34s %12s %12s\n", "", "p50 [us]", "p99 [us]");
   std::printf("  %-34s %12s %12s\n", "raw ping-pong (echo)", number_or_dash(r["raw_rtt_p50_us"], "%.1f").c_str(),
               number_or_dash(r["raw_rtt_p99_us"], "%.1f").c_str());
   std::printf("  %-34s %12s %12s   p99/raw %s (target <= 1.5)\n", "wake request/reply, 1 follower",
               number_or_dash(r["rtt_p50_us"], "%.1f").c_str(), number_or_dash(r["rtt_p99_us"], "%.1f").c_str(),
               number_or_dash(r.value("rtt_p99_over_raw", json()), "%.2f").c_str());
-  std::printf("  %-34s %12s %12s\n", "  same, from DragRequest(k) only", number_or_dash(r["rtt_from_request_p50_us"], "%.1f").c_str(),
+  std::printf("  %-34s %12s %12s\n", "  same, from DragRequest(k) only",
+              number_or_dash(r["rtt_from_request_p50_us"], "%.1f").c_str(),
               number_or_dash(r["rtt_from_request_p99_us"], "%.1f").c_str());
   std::printf("  %-34s %12s %12s\n", "", "wake [req/s]", "raw [req/s]");
   for (const int n : o.rps_followers) {
@@ -551,7 +582,8 @@ void print_table(const json& r, const Options& o) {
     std::printf("  %-34s %12s %12s\n", (k + " followers asking").c_str(), number_or_dash(r["rps_" + k], "%.0f").c_str(),
                 number_or_dash(r["raw_rps_" + k], "%.0f").c_str());
   }
-  std::printf("  %-34s %12s   (target >= 2000)\n", "lockstep ticks/s", number_or_dash(r["lockstep_ticks_per_s"], "%.0f").c_str());
+  std::printf("  %-34s %12s   (target >= 2000)\n", "lockstep ticks/s",
+              number_or_dash(r["lockstep_ticks_per_s"], "%.0f").c_str());
   for (const json& e : r["errors"]) std::printf("  error: %s\n", e.get<std::string>().c_str());
 }
 
@@ -574,24 +606,49 @@ int main(int argc, char** argv) {
       "  lockstep  ticks per second of the lockstep scenario with all its processes (uav, esc, wake, clock,\n"
       "            recorder), from the clock's progress lines"};
   app.add_flag("--json", o.json_output, "print one JSON object instead of a table");
-  app.add_option("--round-trips", o.round_trips, "round trips recorded for the RTT percentiles")->capture_default_str()->check(CLI::PositiveNumber);
-  app.add_option("--warmup-s", o.warmup_s, "warm-up before recording, after the first reply")->capture_default_str()->check(CLI::NonNegativeNumber);
-  app.add_option("--seconds", o.seconds, "recording window of each req/s measurement")->capture_default_str()->check(CLI::PositiveNumber);
-  app.add_option("--rps-followers", o.rps_followers, "follower counts of the req/s measurements")->capture_default_str()->delimiter(',');
-  app.add_option("--client-processes", o.client_processes, "most client processes per req/s measurement")->capture_default_str()->check(CLI::PositiveNumber);
+  app.add_option("--round-trips", o.round_trips, "round trips recorded for the RTT percentiles")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  app.add_option("--warmup-s", o.warmup_s, "warm-up before recording, after the first reply")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("--seconds", o.seconds, "recording window of each req/s measurement")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  app.add_option("--rps-followers", o.rps_followers, "follower counts of the req/s measurements")
+      ->capture_default_str()
+      ->delimiter(',');
+  app.add_option("--client-processes", o.client_processes, "most client processes per req/s measurement")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
   app.add_option("--formation", o.formation, "generated followers: abreast (all at x = -3b) or v (a rank every 3b)")
-      ->capture_default_str()->check(CLI::IsMember({"abreast", "v"}));
-  app.add_option("--domain", o.domain, "first DDS domain id; each measurement takes the next")->capture_default_str()->check(CLI::Range(0, upwash::dds::kMaxDomainId));
-  app.add_option("--scenario", o.scenario, "scenario of the RTT measurements and base of the generated ones")->capture_default_str()->check(CLI::ExistingFile);
-  app.add_option("--lockstep-scenario", o.lockstep_scenario, "scenario of the lockstep run")->capture_default_str()->check(CLI::ExistingFile);
-  app.add_option("--lockstep-timeout-s", o.lockstep_timeout_s, "give up the lockstep run after this long")->capture_default_str()->check(CLI::PositiveNumber);
+      ->capture_default_str()
+      ->check(CLI::IsMember({"abreast", "v"}));
+  app.add_option("--domain", o.domain, "first DDS domain id; each measurement takes the next")
+      ->capture_default_str()
+      ->check(CLI::Range(0, upwash::dds::kMaxDomainId));
+  app.add_option("--scenario", o.scenario, "scenario of the RTT measurements and base of the generated ones")
+      ->capture_default_str()
+      ->check(CLI::ExistingFile);
+  app.add_option("--lockstep-scenario", o.lockstep_scenario, "scenario of the lockstep run")
+      ->capture_default_str()
+      ->check(CLI::ExistingFile);
+  app.add_option("--lockstep-timeout-s", o.lockstep_timeout_s, "give up the lockstep run after this long")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
   app.add_option("--only", only, "comma-separated measurements to run")->capture_default_str();
   app.add_option("--bin-dir", o.bin_dir, "build folder holding services/*/upwash-*")->capture_default_str();
   app.add_option("--wake", o.wake, "upwash-wake executable (default: BIN_DIR/services/wake_field/upwash-wake)");
   app.add_option("--peer", o.peer, "upwash-dds-bench-peer executable")->capture_default_str();
-  app.add_option("--profile", o.profile, "vendor XML profile for every process (default: the environment's, else vendor defaults)")->check(CLI::ExistingFile);
-  app.add_option("--resend-ms", o.resend_ms, "clients resend an unanswered request after this long")->capture_default_str()->check(CLI::PositiveNumber);
-  app.add_option("--ready-timeout-s", o.ready_timeout_s, "longest wait for discovery and the first replies")->capture_default_str()->check(CLI::PositiveNumber);
+  app.add_option("--profile", o.profile,
+                 "vendor XML profile for every process (default: the environment's, else vendor defaults)")
+      ->check(CLI::ExistingFile);
+  app.add_option("--resend-ms", o.resend_ms, "clients resend an unanswered request after this long")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  app.add_option("--ready-timeout-s", o.ready_timeout_s, "longest wait for discovery and the first replies")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
   app.add_option("--temp-dir", o.temp_dir, "where the scratch folder goes (default: TMPDIR or /tmp)");
   app.add_flag("--keep-temp", o.keep_temp, "keep the scratch folder (scenarios, logs, the lockstep run folder)");
   try {
@@ -610,8 +667,9 @@ int main(int argc, char** argv) {
   }
   const char* netns = std::getenv("UPWASH_NETNS");
   if (netns == nullptr || std::string(netns) != "1") {
-    std::fprintf(stderr, "upwash-dds-bench: refusing to run outside a private network namespace; use "
-                         "tests/bench/dds/run-dds-bench BUILD_DIR (or tests/netns-run)\n");
+    std::fprintf(stderr,
+                 "upwash-dds-bench: refusing to run outside a private network namespace; use "
+                 "tests/bench/dds/run-dds-bench BUILD_DIR (or tests/netns-run)\n");
     return 2;
   }
   if (!o.profile.empty()) {
@@ -621,8 +679,10 @@ int main(int argc, char** argv) {
   install_stop_handlers();
   try {
     const json report = run_all(o);
-    if (o.json_output) std::printf("%s\n", report.dump(2).c_str());
-    else print_table(report, o);
+    if (o.json_output)
+      std::printf("%s\n", report.dump(2).c_str());
+    else
+      print_table(report, o);
     if (stop_requested()) return 130;
     return report["errors"].empty() ? 0 : 1;
   } catch (const std::exception& e) {

@@ -66,17 +66,29 @@ class PoseBook {
     if (const config::FollowerSpec* f = follower(id))
       p.position_m = aero::body_to_world(p, scenario_.leader.aircraft.alpha_rad, f->start_m);
     const double speed_mps = scenario_.leader.aircraft.speed_mps;
-    return {.id = id, .tick = tick, .t_s = t_s, .x_m = p.position_m.x(), .y_m = p.position_m.y(),
-            .z_m = p.position_m.z(), .yaw_rad = p.yaw_rad, .vx_mps = speed_mps * std::cos(p.yaw_rad),
-            .vy_mps = speed_mps * std::sin(p.yaw_rad), .vz_mps = 0.0};
+    return {.id = id,
+            .tick = tick,
+            .t_s = t_s,
+            .x_m = p.position_m.x(),
+            .y_m = p.position_m.y(),
+            .z_m = p.position_m.z(),
+            .yaw_rad = p.yaw_rad,
+            .vx_mps = speed_mps * std::cos(p.yaw_rad),
+            .vy_mps = speed_mps * std::sin(p.yaw_rad),
+            .vz_mps = 0.0};
   }
 
   [[nodiscard]] AircraftInfo info(const std::string& id) const {
     const config::FollowerSpec* f = follower(id);
     const aero::AircraftParams& a = f ? f->aircraft : scenario_.leader.aircraft;
-    return {.id = id, .role = f ? AircraftRole::follower : AircraftRole::leader,
-            .leader_id = f ? scenario_.leader.id : "", .span_m = a.span_m, .area_m2 = a.area_m2,
-            .speed_mps = a.speed_mps, .alpha_rad = a.alpha_rad, .lift_coefficient = a.lift_coefficient,
+    return {.id = id,
+            .role = f ? AircraftRole::follower : AircraftRole::leader,
+            .leader_id = f ? scenario_.leader.id : "",
+            .span_m = a.span_m,
+            .area_m2 = a.area_m2,
+            .speed_mps = a.speed_mps,
+            .alpha_rad = a.alpha_rad,
+            .lift_coefficient = a.lift_coefficient,
             .oswald = a.oswald};
   }
 
@@ -211,9 +223,10 @@ int run_client(const ClientArgs& args) {
 
   const std::int64_t give_up_ns = monotonic_now_ns() + bench::s_to_ns(args.timeout_s);
   const std::chrono::seconds match_timeout{args.timeout_s};
-  const bool matched =
-      std::all_of(askers.begin(), askers.end(), [&](const Asker& a) { return a.requests.wait_for_matched(1, match_timeout); }) &&
-      std::all_of(posed.begin(), posed.end(), [&](const PosedAircraft& p) { return p.writer.wait_for_matched(1, match_timeout); });
+  const bool matched = std::all_of(askers.begin(), askers.end(),
+                                   [&](const Asker& a) { return a.requests.wait_for_matched(1, match_timeout); }) &&
+                       std::all_of(posed.begin(), posed.end(),
+                                   [&](const PosedAircraft& p) { return p.writer.wait_for_matched(1, match_timeout); });
   if (!matched) {
     std::fprintf(stderr, "%s: no server matched\n", args.name.c_str());
     return 1;
@@ -233,8 +246,13 @@ int run_client(const ClientArgs& args) {
     }
     const Pose own = book ? book->pose(a.id, tick) : Pose{.id = a.id, .tick = tick};
     if (a.own_pose) a.own_pose->write(own);
-    a.pending = {.follower_id = a.id, .tick = tick, .request_id = a.next_request_id++, .x_m = own.x_m,
-                 .y_m = own.y_m, .z_m = own.z_m, .yaw_rad = own.yaw_rad};
+    a.pending = {.follower_id = a.id,
+                 .tick = tick,
+                 .request_id = a.next_request_id++,
+                 .x_m = own.x_m,
+                 .y_m = own.y_m,
+                 .z_m = own.z_m,
+                 .yaw_rad = own.yaw_rad};
     a.request_ns = a.last_send_ns = monotonic_now_ns();
     a.requests.write(a.pending);
   };
@@ -263,8 +281,8 @@ int run_client(const ClientArgs& args) {
       std::fprintf(stderr, "%s: gave up after %d s\n", args.name.c_str(), args.timeout_s);
       return 1;
     }
-    if (signal.go && (now_ns >= signal.until_ns ||
-                      (signal.max_samples != 0 && record.rtt_ns.size() >= signal.max_samples)))
+    if (signal.go &&
+        (now_ns >= signal.until_ns || (signal.max_samples != 0 && record.rtt_ns.size() >= signal.max_samples)))
       break;
     if (!ready && std::all_of(askers.begin(), askers.end(), [](const Asker& a) { return a.answered_once; })) {
       std::printf("%s\n", std::string(bench::protocol::kReady).c_str());
@@ -361,7 +379,8 @@ int main(int argc, char** argv) {
   client->add_option("--domain", client_args.domain, "DDS domain id")->required()->check(CLI::Range(0, kMaxDomainId));
   client->add_option("--ask", client_args.ask, "followers that ask, comma-separated")->required();
   client->add_option("--pose", client_args.pose, "aircraft whose AircraftInfo and Pose(k) this process publishes");
-  client->add_option("--scenario", client_args.scenario, "scenario file (needed with --pose)")->check(CLI::ExistingFile);
+  client->add_option("--scenario", client_args.scenario, "scenario file (needed with --pose)")
+      ->check(CLI::ExistingFile);
   client->add_option("--name", client_args.name, "participant name");
   client->add_option("--resend-ms", client_args.resend_ms, "resend an unanswered request after this long")
       ->check(CLI::PositiveNumber);

@@ -129,8 +129,10 @@ std::optional<std::string> Process::read_line(std::chrono::milliseconds timeout)
     if (::poll(&p, 1, slice_ms) <= 0) continue;
     char chunk[65536];
     const ssize_t n = ::read(stdout_fd_, chunk, sizeof chunk);
-    if (n > 0) stdout_buffer_.append(chunk, static_cast<std::size_t>(n));
-    else if (n == 0) stdout_eof_ = true;
+    if (n > 0)
+      stdout_buffer_.append(chunk, static_cast<std::size_t>(n));
+    else if (n == 0)
+      stdout_eof_ = true;
   }
 }
 
@@ -154,7 +156,9 @@ std::optional<int> Process::poll_exit() {
   const pid_t done = wait4(pid_, &status, WNOHANG, &usage);
   if (done == pid_) {
     exit_code_ = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-    const auto seconds = [](const timeval& t) { return static_cast<double>(t.tv_sec) + static_cast<double>(t.tv_usec) / 1e6; };
+    const auto seconds = [](const timeval& t) {
+      return static_cast<double>(t.tv_sec) + static_cast<double>(t.tv_usec) / 1e6;
+    };
     cpu_at_exit_s_ = seconds(usage.ru_utime) + seconds(usage.ru_stime);
   }
   return exit_code_;

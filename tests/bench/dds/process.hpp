@@ -14,12 +14,12 @@ namespace upwash::bench {
 
 /// How to start a child.
 struct ProcessOptions {
-  std::string name;                ///< for messages, e.g. "wake/0"
-  std::string program;             ///< path of the executable
-  std::vector<std::string> args;   ///< arguments after argv[0]
-  std::string log_path;            ///< stderr (and stdout unless piped) go here; empty: /dev/null
-  bool pipe_stdin = false;         ///< send_line() writes to the child's stdin
-  bool pipe_stdout = false;        ///< read_line() reads the child's stdout
+  std::string name;               ///< for messages, e.g. "wake/0"
+  std::string program;            ///< path of the executable
+  std::vector<std::string> args;  ///< arguments after argv[0]
+  std::string log_path;           ///< stderr (and stdout unless piped) go here; empty: /dev/null
+  bool pipe_stdin = false;        ///< send_line() writes to the child's stdin
+  bool pipe_stdout = false;       ///< read_line() reads the child's stdout
 };
 
 /// One running child. The destructor stops it if it still runs.

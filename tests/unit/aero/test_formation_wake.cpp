@@ -61,7 +61,7 @@ TEST(FormationWake, SingleLeaderEqualsFollowerCoefficients) {
     const WakeModel model(options);
     const FormationMember leader = member_at({50.0, -2.0, 30.0});
     for (const Eigen::Vector3d& offset_b : {Eigen::Vector3d(-3.0, 0.9, 0.0), Eigen::Vector3d(-3.0, 1.0, 0.24),
-                                           Eigen::Vector3d(-1.2, -0.6, -0.1), Eigen::Vector3d(-8.0, 2.0, 0.5)}) {
+                                            Eigen::Vector3d(-1.2, -0.6, -0.1), Eigen::Vector3d(-8.0, 2.0, 0.5)}) {
       const FormationMember follower = member_at(Eigen::Vector3d(50.0, -2.0, 30.0) + offset_b);
       const Eigen::Vector3d p_rel_body =
           upwash::aero::world_to_body(leader.pose, leader.params.alpha_rad, follower.pose.position_m);

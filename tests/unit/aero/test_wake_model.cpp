@@ -72,8 +72,8 @@ struct DiscreteHorseshoeWake {
 
 // Points well off every filament (the sheet z = 0 behind the span, the bound line), in spans.
 const std::vector<Eigen::Vector3d> kOffSheetPoints_b{
-    {-3.0, 1.0, 0.1},  {-3.0, 0.85, 0.3}, {-1.0, 0.2, 0.3}, {-0.5, -0.7, -0.2}, {-5.0, -0.45, 0.15},
-    {0.5, 0.3, 0.2},   {-2.0, 0.0, -0.5}, {-10.0, 2.0, 1.0}, {-0.5, 0.55, 0.1}, {-3.0, 1.5, 0.0}};
+    {-3.0, 1.0, 0.1}, {-3.0, 0.85, 0.3}, {-1.0, 0.2, 0.3},  {-0.5, -0.7, -0.2}, {-5.0, -0.45, 0.15},
+    {0.5, 0.3, 0.2},  {-2.0, 0.0, -0.5}, {-10.0, 2.0, 1.0}, {-0.5, 0.55, 0.1},  {-3.0, 1.5, 0.0}};
 
 double velocity_scale(const AircraftParams& wing, const WakeOptions& options) {
   return options.kappa * options.mu * wing.root_circulation_m2ps() / wing.span_m;  // U = kappa mu Gamma0 / b
@@ -306,10 +306,17 @@ TEST(WakeModel, EveryOptionChangesTheResult) {
   const double b = leader.span_m;
   const Eigen::Vector3d p(-3.0 * b, 0.9 * b, 0.25 * b);
   const double base = WakeModel().follower_coefficients(leader, follower, p).delta_cd;
-  const std::vector<std::pair<std::string, std::string>> changes{
-      {"strength", "literal"},     {"signs", "printed"},      {"axes", "body"},        {"placement", "midpoints"},
-      {"core_radius_b", "0.1"},    {"kappa", "0.8"},          {"mu", "1.2"},           {"lift_slope", "0.06"},
-      {"lift_slope_unit", "rad"},  {"stations", "7"},         {"follower_span_b", "0.8"}};
+  const std::vector<std::pair<std::string, std::string>> changes{{"strength", "literal"},
+                                                                 {"signs", "printed"},
+                                                                 {"axes", "body"},
+                                                                 {"placement", "midpoints"},
+                                                                 {"core_radius_b", "0.1"},
+                                                                 {"kappa", "0.8"},
+                                                                 {"mu", "1.2"},
+                                                                 {"lift_slope", "0.06"},
+                                                                 {"lift_slope_unit", "rad"},
+                                                                 {"stations", "7"},
+                                                                 {"follower_span_b", "0.8"}};
   for (const auto& [name, value] : changes) {
     WakeOptions options;
     options.set(name, value);

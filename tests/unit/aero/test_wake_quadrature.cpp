@@ -87,14 +87,14 @@ class AdaptiveWakeReference {
     for (std::size_t i = 0; i + 1 < edges.size(); ++i) {
       const double a = edges[i], b = edges[i + 1];
       if (b == h) {
-        total += integrator_.integrate(
-            [&](double t) { return f(h - t, (t / h) * (2.0 - t / h)); }, 0.0, h - a, kTolerance);
+        total +=
+            integrator_.integrate([&](double t) { return f(h - t, (t / h) * (2.0 - t / h)); }, 0.0, h - a, kTolerance);
       } else if (a == -h) {
-        total += integrator_.integrate(
-            [&](double t) { return f(t - h, (t / h) * (2.0 - t / h)); }, 0.0, b + h, kTolerance);
+        total +=
+            integrator_.integrate([&](double t) { return f(t - h, (t / h) * (2.0 - t / h)); }, 0.0, b + h, kTolerance);
       } else {
-        total += integrator_.integrate(
-            [&](double yc) { return f(yc, (1.0 - yc / h) * (1.0 + yc / h)); }, a, b, kTolerance);
+        total +=
+            integrator_.integrate([&](double yc) { return f(yc, (1.0 - yc / h) * (1.0 + yc / h)); }, a, b, kTolerance);
       }
     }
     return total;
@@ -108,8 +108,8 @@ class AdaptiveWakeReference {
 };
 
 struct GridError {
-  double worst_relative = 0.0;   // the measure stated at the top of the file
-  double worst_absolute_u = 0.0; // max |V_fast - V_ref| / U
+  double worst_relative = 0.0;    // the measure stated at the top of the file
+  double worst_absolute_u = 0.0;  // max |V_fast - V_ref| / U
   Eigen::Vector3d worst_point_b = Eigen::Vector3d::Zero();
 };
 
@@ -171,9 +171,10 @@ TEST(WakeQuadrature, TooFewNodesAreDetected) {
 
 TEST(WakeQuadrature, MatchesNearTheBoundVortexAndAhead) {
   // Down to the formation's minimum streamwise gap (1 m = 0.11 b) and ahead of the wing; the rule refines here.
-  const GridError e = compare_on_grid(WakeOptions{}, {-0.11, -0.25, 0.25, 1.0}, grid_y_b(), {-0.2, 0.0, 0.01, 0.1, 0.3});
-  std::printf("near field: worst relative error %.2e at (%.3f, %.3f, %.3f) b\n", e.worst_relative,
-              e.worst_point_b.x(), e.worst_point_b.y(), e.worst_point_b.z());
+  const GridError e =
+      compare_on_grid(WakeOptions{}, {-0.11, -0.25, 0.25, 1.0}, grid_y_b(), {-0.2, 0.0, 0.01, 0.1, 0.3});
+  std::printf("near field: worst relative error %.2e at (%.3f, %.3f, %.3f) b\n", e.worst_relative, e.worst_point_b.x(),
+              e.worst_point_b.y(), e.worst_point_b.z());
   EXPECT_LE(e.worst_relative, 1e-9);
 }
 
@@ -189,8 +190,8 @@ TEST(WakeQuadrature, OtherCoreRadiiStayAccurate) {
     WakeOptions options;
     options.core_radius_b = core_radius_b;
     // With r_c = 0 the sheet z = 0 inside the span is singular; stay just off it there.
-    const std::vector<double> zs = core_radius_b > 0.0 ? std::vector<double>{0.0, 0.01, 0.236}
-                                                       : std::vector<double>{0.005, 0.02, 0.236};
+    const std::vector<double> zs =
+        core_radius_b > 0.0 ? std::vector<double>{0.0, 0.01, 0.236} : std::vector<double>{0.005, 0.02, 0.236};
     const GridError e = compare_on_grid(options, {-0.5, -3.0}, grid_y_b(), zs);
     EXPECT_LE(e.worst_relative, 1e-9) << "core_radius_b = " << core_radius_b;
   }
@@ -221,8 +222,8 @@ TEST(WakeQuadrature, DeltaCdMatchesReference) {
                                 follower.lift_coefficient * follower.lift_coefficient) /
                                (kPi * follower.oswald * follower.span_m * follower.span_m / follower.area_m2);
         // The model takes the position in the leader's body frame.
-        const Eigen::Vector3d p_body = upwash::aero::body_to_wind_rotation(leader.alpha_rad).transpose() *
-                                       Eigen::Vector3d(x * b, y * b, z * b);
+        const Eigen::Vector3d p_body =
+            upwash::aero::body_to_wind_rotation(leader.alpha_rad).transpose() * Eigen::Vector3d(x * b, y * b, z * b);
         const double dcd_fast = model.follower_coefficients(leader, follower, p_body).delta_cd;
         worst = std::max(worst, std::abs(dcd_fast - dcd_ref) / own_cd);
       }

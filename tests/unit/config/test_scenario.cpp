@@ -58,7 +58,9 @@ TEST(Scenario, RefusesWrongType) {
   EXPECT_NE(refusal(R"(
 followers:
   - start: [-3b, 2.4b]
-)").find("followers[0].start: expected a list of 3 numbers"), std::string::npos);
+)")
+                .find("followers[0].start: expected a list of 3 numbers"),
+            std::string::npos);
   EXPECT_NE(refusal("followers: 3\n").find("followers: required"), std::string::npos);
 }
 
@@ -125,7 +127,8 @@ TEST(Scenario, ShippedScenariosLoadAndPaperSingleMatchesBuiltIn) {
 
 TEST(Scenario, RefusesNumbersWithTrailingCharacters) {
   EXPECT_EQ(refusal("dt_s: 1.5abc\n" + kMinimal), "test.yaml: dt_s: expected a number, got '1.5abc'");
-  EXPECT_EQ(refusal(kMinimal + "    nr: {gamma: 4e-4x}\n"), "test.yaml: followers[0].nr.gamma: expected a number, got '4e-4x'");
+  EXPECT_EQ(refusal(kMinimal + "    nr: {gamma: 4e-4x}\n"),
+            "test.yaml: followers[0].nr.gamma: expected a number, got '4e-4x'");
   EXPECT_EQ(refusal(kMinimal + "    nr: {differences: 2.5}\n"),
             "test.yaml: followers[0].nr.differences: expected an integer, got '2.5'");
 }
@@ -133,25 +136,33 @@ TEST(Scenario, RefusesNumbersWithTrailingCharacters) {
 TEST(Scenario, RangesAndListsKeepTheirReasons) {
   EXPECT_EQ(refusal("dt_s: -1\n" + kMinimal), "test.yaml: dt_s: must be > 0, got -1");
   EXPECT_EQ(refusal(kMinimal + "    noise_std: -1\n"), "test.yaml: followers[0].noise_std: must be >= 0, got -1");
-  EXPECT_EQ(refusal(kMinimal + "    nr: {differences: 0}\n"), "test.yaml: followers[0].nr.differences: must be >= 1, got 0");
-  EXPECT_EQ(refusal(kMinimal + "    nr: {q_diag: [1, 1, 0, 1]}\n"), "test.yaml: followers[0].nr.q_diag: entries must be > 0");
-  EXPECT_EQ(refusal(kMinimal + "    nr: {s0: [1, 2]}\n"), "test.yaml: followers[0].nr.s0: expected a list of 4 numbers");
+  EXPECT_EQ(refusal(kMinimal + "    nr: {differences: 0}\n"),
+            "test.yaml: followers[0].nr.differences: must be >= 1, got 0");
+  EXPECT_EQ(refusal(kMinimal + "    nr: {q_diag: [1, 1, 0, 1]}\n"),
+            "test.yaml: followers[0].nr.q_diag: entries must be > 0");
+  EXPECT_EQ(refusal(kMinimal + "    nr: {s0: [1, 2]}\n"),
+            "test.yaml: followers[0].nr.s0: expected a list of 4 numbers");
   EXPECT_EQ(refusal(kMinimal + "    classic: {r_diag: [1, 2, 3]}\n"),
             "test.yaml: followers[0].classic.r_diag: expected 1 or 10 entries (one per difference)");
-  EXPECT_EQ(refusal(kMinimal + "    nr: {r_diag: [1, x]}\n"), "test.yaml: followers[0].nr.r_diag[1]: expected a number, got 'x'");
+  EXPECT_EQ(refusal(kMinimal + "    nr: {r_diag: [1, x]}\n"),
+            "test.yaml: followers[0].nr.r_diag[1]: expected a number, got 'x'");
   EXPECT_EQ(refusal(kMinimal + "    perturbation: {dither: {amplitude: 3 m}}\n"),
-            "test.yaml: followers[0].perturbation.dither.amplitude: expected a length (metres, or spans as '2.4b'), got '3 m'");
-  EXPECT_EQ(refusal(kMinimal + "    envelope: {y_min: 3b, y_max: 2b}\n"), "test.yaml: followers[0].envelope.y_min: must be below y_max");
+            "test.yaml: followers[0].perturbation.dither.amplitude: expected a length (metres, or spans as '2.4b'), "
+            "got '3 m'");
+  EXPECT_EQ(refusal(kMinimal + "    envelope: {y_min: 3b, y_max: 2b}\n"),
+            "test.yaml: followers[0].envelope.y_min: must be below y_max");
   EXPECT_EQ(refusal(kMinimal + "    nr: {guard: wild}\n"),
             "test.yaml: followers[0].nr.guard: unknown value 'wild' (valid: saddle-free, raw)");
   EXPECT_EQ(refusal("wake: {stations: 0}\n" + kMinimal), "test.yaml: wake.stations: must be >= 1, got 0");
   EXPECT_EQ(refusal("wake: {colour: red}\n" + kMinimal), "test.yaml: wake.colour: unknown key");
   EXPECT_EQ(refusal("leader: {id: ''}\n" + kMinimal), "test.yaml: leader.id: must be 1 to 31 characters");
-  EXPECT_EQ(refusal(R"(
+  EXPECT_EQ(
+      refusal(R"(
 followers:
   - start: [-3b, 2.4b, 0.6b]
     follows: someone
-)"), "test.yaml: followers[0].follows: only the leader 'leader' can be followed (chains fly as offsets from it)");
+)"),
+      "test.yaml: followers[0].follows: only the leader 'leader' can be followed (chains fly as offsets from it)");
   EXPECT_EQ(refusal("followers:\n  - id: f1\n"),
             "test.yaml: followers[0].start: required: [x, y, z] in the leader's body frame, e.g. [-3b, 2.4b, 0.6b]");
 }
@@ -164,7 +175,8 @@ leader:
 followers:
   - start: [-3b, 2.4b, 0.6b]
     nr: {dither: {amplitude: 0.01b}}
-)", "test.yaml");
+)",
+                                     "test.yaml");
   EXPECT_DOUBLE_EQ(sc.leader.meander_amplitude_m, 5.0);
   EXPECT_DOUBLE_EQ(sc.leader.aircraft.alpha_rad, 3.14159265358979323846 / 2);
   EXPECT_DOUBLE_EQ(sc.followers[0].start_m.y(), 24.0) << "followers count spans of the leader";

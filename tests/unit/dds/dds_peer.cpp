@@ -47,15 +47,24 @@ Arguments parse(int argc, char** argv) {
   for (int i = 2; i + 1 < argc; i += 2) {
     const std::string_view flag = argv[i];
     const std::string value = argv[i + 1];
-    if (flag == "--domain") a.domain = std::stoi(value);
-    else if (flag == "--id") a.id = value;
-    else if (flag == "--count") a.count = std::stoi(value);
-    else if (flag == "--expect") a.expect = std::stoi(value);
-    else if (flag == "--period-ms") a.period_ms = std::stoi(value);
-    else if (flag == "--deadline-ms") a.deadline_ms = std::stoi(value);
-    else if (flag == "--lease-ms") a.lease_ms = std::stoi(value);
-    else if (flag == "--timeout-s") a.timeout_s = std::stoi(value);
-    else throw std::runtime_error("unknown flag " + std::string(flag));
+    if (flag == "--domain")
+      a.domain = std::stoi(value);
+    else if (flag == "--id")
+      a.id = value;
+    else if (flag == "--count")
+      a.count = std::stoi(value);
+    else if (flag == "--expect")
+      a.expect = std::stoi(value);
+    else if (flag == "--period-ms")
+      a.period_ms = std::stoi(value);
+    else if (flag == "--deadline-ms")
+      a.deadline_ms = std::stoi(value);
+    else if (flag == "--lease-ms")
+      a.lease_ms = std::stoi(value);
+    else if (flag == "--timeout-s")
+      a.timeout_s = std::stoi(value);
+    else
+      throw std::runtime_error("unknown flag " + std::string(flag));
   }
   if (a.domain < 0) throw std::runtime_error("--domain is required");
   return a;
@@ -155,8 +164,8 @@ int run_formation(const Arguments& a) {
   }
   const bool flushed = writer.wait_for_acknowledgments(std::chrono::seconds{5});
   if (static_cast<int>(saw_all.size()) < a.expect || !flushed) {
-    std::fprintf(stderr, "peer %s: saw %zu of %d aircraft, %zu saw all; %d readers matched; flushed %d\n",
-                 a.id.c_str(), seen.size(), a.expect, saw_all.size(), writer.status().matched_readers, flushed);
+    std::fprintf(stderr, "peer %s: saw %zu of %d aircraft, %zu saw all; %d readers matched; flushed %d\n", a.id.c_str(),
+                 seen.size(), a.expect, saw_all.size(), writer.status().matched_readers, flushed);
     return 1;
   }
   return 0;

@@ -35,13 +35,20 @@ Msg make_sample(int seed);
 
 template <>
 inline AircraftInfo make_sample<AircraftInfo>(int s) {
-  return {id(s), s % 2 == 0 ? AircraftRole::leader : AircraftRole::follower, s % 2 == 0 ? "" : id(s - 1),
-          value(s, 1), value(s, 2), value(s, 3), value(s, 4), value(s, 5), value(s, 6)};
+  return {id(s),
+          s % 2 == 0 ? AircraftRole::leader : AircraftRole::follower,
+          s % 2 == 0 ? "" : id(s - 1),
+          value(s, 1),
+          value(s, 2),
+          value(s, 3),
+          value(s, 4),
+          value(s, 5),
+          value(s, 6)};
 }
 template <>
 inline Pose make_sample<Pose>(int s) {
-  return {id(s), tick(s), value(s, 1), value(s, 2), -value(s, 3), value(s, 4),
-          value(s, 5), value(s, 6), value(s, 7), -value(s, 8)};
+  return {id(s),       tick(s),     value(s, 1), value(s, 2), -value(s, 3),
+          value(s, 4), value(s, 5), value(s, 6), value(s, 7), -value(s, 8)};
 }
 template <>
 inline DragRequest make_sample<DragRequest>(int s) {
@@ -53,8 +60,8 @@ inline DragReply make_sample<DragReply>(int s) {
 }
 template <>
 inline DragSample make_sample<DragSample>(int s) {
-  return {id(s, "f"), tick(s), value(s, 1), -value(s, 2), value(s, 3), value(s, 4),
-          value(s, 5), value(s, 6), value(s, 7)};
+  return {id(s, "f"),  tick(s),     value(s, 1), -value(s, 2), value(s, 3),
+          value(s, 4), value(s, 5), value(s, 6), value(s, 7)};
 }
 template <>
 inline EscCommand make_sample<EscCommand>(int s) {
@@ -62,7 +69,10 @@ inline EscCommand make_sample<EscCommand>(int s) {
 }
 template <>
 inline EscState make_sample<EscState>(int s) {
-  return {id(s, "f"), tick(s), value(s, 1), value(s, 2),
+  return {id(s, "f"),
+          tick(s),
+          value(s, 1),
+          value(s, 2),
           {value(s, 3), value(s, 4), value(s, 5), value(s, 6)},
           {value(s, 7), value(s, 8), value(s, 9), value(s, 10)}};
 }

@@ -89,8 +89,7 @@ class Lane {
 template <class Msg>
 class LaneOf final : public Lane {
  public:
-  LaneOf(const Participant& sender, const Participant& receiver, const EndpointOptions& out,
-         const EndpointOptions& in)
+  LaneOf(const Participant& sender, const Participant& receiver, const EndpointOptions& out, const EndpointOptions& in)
       : writer_(sender, out), reader_(receiver, in) {}
   bool wait_matched(std::chrono::nanoseconds timeout) override {
     return writer_.wait_for_matched(1, timeout) && reader_.wait_for_matched(1, timeout);
@@ -111,10 +110,9 @@ class LaneOf final : public Lane {
 
 /// A lane for every message type, writing on `sender` into partition `out`,
 /// reading on `receiver` from partition `in`.
-inline std::vector<std::unique_ptr<Lane>> lanes_for_every_type(const Participant& sender,
-                                                              const Participant& receiver,
-                                                              const EndpointOptions& out = {},
-                                                              const EndpointOptions& in = {}) {
+inline std::vector<std::unique_ptr<Lane>> lanes_for_every_type(const Participant& sender, const Participant& receiver,
+                                                               const EndpointOptions& out = {},
+                                                               const EndpointOptions& in = {}) {
   std::vector<std::unique_ptr<Lane>> lanes;
   for_each_message([&]<class Msg>() { lanes.push_back(std::make_unique<LaneOf<Msg>>(sender, receiver, out, in)); });
   return lanes;

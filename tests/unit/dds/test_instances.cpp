@@ -40,8 +40,8 @@ TEST(Instances, OneFollowersFloodDoesNotDisplaceAnothersRequest) {
 
   writer.write({.follower_id = "quiet", .tick = 1, .request_id = 1});
   for (int i = 1; i <= flood; ++i) {
-    writer.write({.follower_id = "noisy", .tick = static_cast<std::uint64_t>(i),
-                  .request_id = static_cast<std::uint64_t>(i)});
+    writer.write(
+        {.follower_id = "noisy", .tick = static_cast<std::uint64_t>(i), .request_id = static_cast<std::uint64_t>(i)});
   }
   // Let everything arrive before taking, so the reader's history overflows.
   // Fast DDS 2.9 sometimes never reports the acknowledgment once KEEP_LAST has

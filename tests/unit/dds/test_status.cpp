@@ -77,8 +77,8 @@ TEST(Status, AKilledWriterProcessIsNoticedByLivelinessAndDeadline) {
   const QosOptions qos{.deadline = 50ms, .liveliness_lease = 300ms};
   Participant participant(options(domain, "test/watcher", qos));
   Reader<Pose> reader(participant);
-  ChildProcess peer(peer_program(), {"publish-pose", "--domain", std::to_string(domain), "--id", "uav9",
-                                     "--period-ms", "10", "--deadline-ms", "50", "--lease-ms", "300"});
+  ChildProcess peer(peer_program(), {"publish-pose", "--domain", std::to_string(domain), "--id", "uav9", "--period-ms",
+                                     "10", "--deadline-ms", "50", "--lease-ms", "300"});
   ASSERT_TRUE(reader.wait_for_matched(1, kDiscoveryTimeout));
   ASSERT_GE(take_until(reader, 5, 5s).size(), 5U);
   ASSERT_TRUE(eventually(2s, [&] { return reader.status().alive_writers == 1; }));

@@ -122,8 +122,8 @@ TEST(DataCallback, IsCalledOnAVendorThreadForDataFromAnotherProcessUntilRemoved)
     if (std::this_thread::get_id() == test_thread) on_this_thread = true;
     taken_in_callback += static_cast<int>(poses.take().size());  // taking inside is the point
   });
-  ChildProcess peer(peer_program(), {"publish-pose", "--domain", std::to_string(domain), "--id", "uav7",
-                                     "--period-ms", "10"});
+  ChildProcess peer(peer_program(),
+                    {"publish-pose", "--domain", std::to_string(domain), "--id", "uav7", "--period-ms", "10"});
   ASSERT_TRUE(poses.wait_for_matched(1, kDiscoveryTimeout));
   EXPECT_TRUE(eventually(3s, [&] { return taken_in_callback.load() >= 5; }));
   EXPECT_FALSE(on_this_thread.load());

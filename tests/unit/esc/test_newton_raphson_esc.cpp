@@ -27,7 +27,7 @@ TEST_P(NewtonRaphsonConvergence, ReachesAndHoldsTheOptimumOfTheBowl) {
       *seeker, [&](const Vec2& x) { return bowl.cost(x); }, bowl.optimum_m, c.start_m);
   std::cout << "[ nr ] " << c << ": within 0.02 b after " << r.settle_s << " s, final error " << r.final_error_m
             << " m\n";
-  EXPECT_LT(r.settle_s, 50.0);                       // converged, and stayed for the last 10 s
+  EXPECT_LT(r.settle_s, 50.0);  // converged, and stayed for the last 10 s
   EXPECT_LT(r.max_error_last_10s_m, kTolerance_m);
   EXPECT_LT(r.final_error_m, kTolerance_m);
   EXPECT_LE(r.max_command_step_m, env.max_rate_mps * kDt_s * (1.0 + 1e-12));
@@ -41,7 +41,8 @@ TEST(NewtonRaphsonEsc, ConvergesWithTheTwoFrequencyDitherToo) {
   p.dither.omega_z_rps = 42.0;
   auto seeker = make_newton_raphson(p, EnvelopeLimits{}, kDt_s);
   const auto r = test::run_closed_loop(
-      *seeker, [&](const Vec2& x) { return bowl.cost(x); }, bowl.optimum_m, Vec2(2.4 * test::kSpan_m, 0.6 * test::kSpan_m));
+      *seeker, [&](const Vec2& x) { return bowl.cost(x); }, bowl.optimum_m,
+      Vec2(2.4 * test::kSpan_m, 0.6 * test::kSpan_m));
   EXPECT_LT(r.settle_s, 50.0);
   EXPECT_LT(r.max_error_last_10s_m, kTolerance_m);
   // Once H is learnt the estimate matches the bowl (the moving centre made it observable).
@@ -125,7 +126,8 @@ TEST(NewtonRaphsonEsc, ThePapersStartStateWithNegativeH11StillMovesDownhill) {
   ASSERT_LT(p.filter.s0[2], 0.0);
   auto seeker = make_newton_raphson(p, EnvelopeLimits{}, kDt_s);
   const auto r = test::run_closed_loop(
-      *seeker, [&](const Vec2& x) { return bowl.cost(x); }, bowl.optimum_m, Vec2(2.4 * test::kSpan_m, 0.6 * test::kSpan_m), 2.0);
+      *seeker, [&](const Vec2& x) { return bowl.cost(x); }, bowl.optimum_m,
+      Vec2(2.4 * test::kSpan_m, 0.6 * test::kSpan_m), 2.0);
   double previous = bowl.cost(r.centres_m.front());
   for (std::size_t k = 250; k < r.centres_m.size(); k += 250) {  // every 0.25 s
     const double f = bowl.cost(r.centres_m[k]);

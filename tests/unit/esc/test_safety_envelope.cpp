@@ -25,7 +25,9 @@ EnvelopeLimits close_limits() {
   l.x_m = -0.5 * kSpan_m;
   return l;
 }
-double keep_out_radius(const EnvelopeLimits& l) { return std::sqrt(l.min_separation_m * l.min_separation_m - l.x_m * l.x_m); }
+double keep_out_radius(const EnvelopeLimits& l) {
+  return std::sqrt(l.min_separation_m * l.min_separation_m - l.x_m * l.x_m);
+}
 double separation_3d(const EnvelopeLimits& l, const Vec2& p) { return std::sqrt(l.x_m * l.x_m + p.squaredNorm()); }
 
 TEST(SafetyEnvelope, ClampsToTheBox) {
@@ -34,7 +36,7 @@ TEST(SafetyEnvelope, ClampsToTheBox) {
   EXPECT_EQ(env.clamp_static(Vec2(100.0, -50.0)), Vec2(l.y_max_m, l.z_min_m));
   EXPECT_EQ(env.clamp_static(Vec2(-kInf, kInf)), Vec2(l.y_min_m, l.z_max_m));
   EXPECT_EQ(env.clamp_static(Vec2(3.0, 2.0)), Vec2(3.0, 2.0));  // inside: untouched
-  const Vec2 out = env.apply(Vec2(100.0, 2.0));                // no last command: no rate cap
+  const Vec2 out = env.apply(Vec2(100.0, 2.0));                 // no last command: no rate cap
   EXPECT_EQ(out, Vec2(l.y_max_m, 2.0));
   EXPECT_EQ(env.clamped_count(), 1u);
 }
@@ -141,10 +143,14 @@ TEST(SafetyEnvelope, RandomRequestsNeverLeaveIt) {
   std::uniform_real_distribution<double> u(-1.0, 1.0), mag(0.0, 300.0);
   const auto wild = [&]() {
     switch (rng() % 6) {
-      case 0: return kNan;
-      case 1: return u(rng) > 0 ? kInf : -kInf;
-      case 2: return u(rng) * std::pow(10.0, mag(rng));
-      default: return 20.0 * u(rng);  // mostly near the sphere
+      case 0:
+        return kNan;
+      case 1:
+        return u(rng) > 0 ? kInf : -kInf;
+      case 2:
+        return u(rng) * std::pow(10.0, mag(rng));
+      default:
+        return 20.0 * u(rng);  // mostly near the sphere
     }
   };
   Vec2 last = env.apply(Vec2(12.0, 3.0));
@@ -199,13 +205,20 @@ TEST_P(GarbageIn, EveryCommandIsFiniteInTheBoxOutsideTheSphereAndWithinTheRateCa
   const auto huge = [&]() { return u(rng) * std::pow(10.0, mag(rng)); };
   const auto garbage = [&]() {
     switch (rng() % 8) {
-      case 0: return kNan;
-      case 1: return kInf;
-      case 2: return -kInf;
-      case 3: return 1e300;
-      case 4: return -1e300;
-      case 5: return std::numeric_limits<double>::max();
-      default: return huge();
+      case 0:
+        return kNan;
+      case 1:
+        return kInf;
+      case 2:
+        return -kInf;
+      case 3:
+        return 1e300;
+      case 4:
+        return -1e300;
+      case 5:
+        return std::numeric_limits<double>::max();
+      default:
+        return huge();
     }
   };
   const Vec2 start(12.0, 3.0);
@@ -218,10 +231,18 @@ TEST_P(GarbageIn, EveryCommandIsFiniteInTheBoxOutsideTheSphereAndWithinTheRateCa
     if (bad_phase && rng() % 3 != 0) {
       ++garbage_samples;
       switch (rng() % 4) {
-        case 0: s.cost = garbage(); break;
-        case 1: s.position_m = Vec2(garbage(), garbage()); break;
-        case 2: s.position_m.y() = garbage(), s.cost = huge(); break;
-        default: s.cost = huge(); break;  // random huge cost (finite)
+        case 0:
+          s.cost = garbage();
+          break;
+        case 1:
+          s.position_m = Vec2(garbage(), garbage());
+          break;
+        case 2:
+          s.position_m.y() = garbage(), s.cost = huge();
+          break;
+        default:
+          s.cost = huge();
+          break;  // random huge cost (finite)
       }
     }
     const Vec2 command = seeker->step(s);
@@ -241,9 +262,9 @@ TEST_P(GarbageIn, EveryCommandIsFiniteInTheBoxOutsideTheSphereAndWithinTheRateCa
 }
 
 INSTANTIATE_TEST_SUITE_P(Controllers, GarbageIn,
-                         testing::Values(GarbageCase{"nr", false}, GarbageCase{"nr", true}, GarbageCase{"classic", false},
-                                         GarbageCase{"classic", true}, GarbageCase{"perturbation", false},
-                                         GarbageCase{"perturbation", true}),
+                         testing::Values(GarbageCase{"nr", false}, GarbageCase{"nr", true},
+                                         GarbageCase{"classic", false}, GarbageCase{"classic", true},
+                                         GarbageCase{"perturbation", false}, GarbageCase{"perturbation", true}),
                          [](const testing::TestParamInfo<GarbageCase>& i) {
                            return std::string(i.param.controller) + (i.param.gate_open ? "_gate_open" : "_gated");
                          });

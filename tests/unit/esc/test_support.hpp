@@ -12,7 +12,7 @@
 
 namespace upwash::esc::test {
 
-constexpr double kSpan_m = 9.144;             // b
+constexpr double kSpan_m = 9.144;                // b
 constexpr double kTolerance_m = 0.02 * kSpan_m;  // 0.02 b = 0.18 m: "converged"
 constexpr double kDt_s = 1e-3;
 
@@ -50,12 +50,12 @@ inline std::vector<BowlCase> standard_bowl_cases() {
 }
 
 struct ClosedLoopResult {
-  double settle_s = 0.0;                 // last time the centre was farther than kTolerance_m from x*
-  double final_error_m = 0.0;            // |centre - x*| at the end
-  double max_error_last_10s_m = 0.0;     // worst |centre - x*| over the last 10 s
-  double max_command_step_m = 0.0;       // largest |command_k - command_{k-1}|
-  std::vector<Vec2> centres_m;           // one per tick
-  std::vector<Vec2> commands_m;          // one per tick
+  double settle_s = 0.0;              // last time the centre was farther than kTolerance_m from x*
+  double final_error_m = 0.0;         // |centre - x*| at the end
+  double max_error_last_10s_m = 0.0;  // worst |centre - x*| over the last 10 s
+  double max_command_step_m = 0.0;    // largest |command_k - command_{k-1}|
+  std::vector<Vec2> centres_m;        // one per tick
+  std::vector<Vec2> commands_m;       // one per tick
 };
 
 /// Runs `seeker` from `start` for `duration_s` with an ideal autopilot.

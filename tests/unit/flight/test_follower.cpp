@@ -19,8 +19,8 @@ TEST(Follower, NoiseStreamIsSeededPerFollower) {
   auto path = flight::make_straight_path(152.0, 0.0);
   const aero::AircraftParams params;
   auto make = [&](const std::string& id) {
-    return flight::Follower(id, params, {-27, 20, 5}, flight::make_ideal_autopilot(), 1e-4,
-                            flight::stream_seed(7, id), *path, params);
+    return flight::Follower(id, params, {-27, 20, 5}, flight::make_ideal_autopilot(), 1e-4, flight::stream_seed(7, id),
+                            *path, params);
   };
   flight::Follower a = make("f1"), a2 = make("f1"), b = make("f2");
   const double ma = a.measure(0.0), ma2 = a2.measure(0.0), mb = b.measure(0.0);

@@ -73,16 +73,17 @@ TEST(LandmarkOperator, StopsHalvingAtTheMinimumFlock) {
 }
 
 TEST(LandmarkOperator, KeepsTheBetterHalfAndMovesItTowardsTheWeightedCentre) {
-  const Result r = make_optimiser(Algorithm::PIO)->minimise(Problem{cube(3, -5.0, 10.0), rosenbrock},
-                                                           table1_settings(11));
+  const Result r =
+      make_optimiser(Algorithm::PIO)->minimise(Problem{cube(3, -5.0, 10.0), rosenbrock}, table1_settings(11));
   for (std::size_t t = 13; t <= 15; ++t) {
     const auto& before = r.generations[t - 1];
     const auto& after = r.generations[t];
     // The better half of the previous flock, best first (ties by index).
     std::vector<std::size_t> order(before.fitness.size());
     for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
-    std::stable_sort(order.begin(), order.end(),
-                     [&](std::size_t a, std::size_t b) { return better_fitness(before.fitness[a], before.fitness[b]); });
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+      return better_fitness(before.fitness[a], before.fitness[b]);
+    });
     std::vector<Point> kept;
     std::vector<double> kept_f;
     for (std::size_t k = 0; k < after.positions.size(); ++k) {
@@ -135,8 +136,7 @@ TEST(Eq29Weight, DefaultReadingIsTheIterationExponent) {
   // omega = sigma = e^{r} / (1 + e^{-r})^{t-1}, r = fit / mean fit (the printed y read as t).
   EXPECT_EQ(IpioParams{}.weight, Eq29Weight::IterationPower);
   EXPECT_DOUBLE_EQ(eq29_weight(Eq29Weight::IterationPower, 1.0, 1), std::exp(1.0));  // t = 1: e^{r} > 1
-  EXPECT_DOUBLE_EQ(eq29_weight(Eq29Weight::IterationPower, 1.0, 4),
-                   std::exp(1.0) / std::pow(1.0 + std::exp(-1.0), 3));
+  EXPECT_DOUBLE_EQ(eq29_weight(Eq29Weight::IterationPower, 1.0, 4), std::exp(1.0) / std::pow(1.0 + std::exp(-1.0), 3));
   EXPECT_DOUBLE_EQ(eq29_weight(Eq29Weight::IterationPower, 0.0, 5), 1.0 / 16.0);  // good pigeon: 2^{-(t-1)}
   // Decays with t for every r, and a worse pigeon (larger r) always has the larger weight.
   for (double r : {0.1, 0.5, 1.0, 2.0, 5.0}) {

@@ -40,8 +40,18 @@ TEST(Bounds, EveryEvaluatedPointIsInsideTheBox) {
   // Asymmetric box with one degenerate dimension (lower == upper).
   const Bounds box{{-3.0, 0.5, 2.0, -1e-3, 7.0}, {1.0, 4.0, 2.0, 1e-3, 70.0}};
   const std::vector<std::pair<std::string, std::function<double(const Point&)>>> fitnesses = {
-      {"lower corner", [](const Point& x) { double s = 0; for (double v : x) s += v; return s; }},
-      {"upper corner", [](const Point& x) { double s = 0; for (double v : x) s -= v; return s; }},
+      {"lower corner",
+       [](const Point& x) {
+         double s = 0;
+         for (double v : x) s += v;
+         return s;
+       }},
+      {"upper corner",
+       [](const Point& x) {
+         double s = 0;
+         for (double v : x) s -= v;
+         return s;
+       }},
       {"rosenbrock", [](const Point& x) { return rosenbrock(x); }},
   };
   for (const auto& [label, optimiser] : optimisers_under_test()) {
@@ -118,13 +128,14 @@ TEST(NonFiniteFitness, IsNeverSelectedAsBest) {
       bool saw_non_finite = false;
       for (const auto& g : r.generations)
         for (double f : g.fitness) {
-          if (std::isfinite(f)) lowest = std::min(lowest, f);
-          else saw_non_finite = true;
+          if (std::isfinite(f))
+            lowest = std::min(lowest, f);
+          else
+            saw_non_finite = true;
         }
       EXPECT_TRUE(saw_non_finite);
       EXPECT_EQ(r.best_f, lowest);
-      for (std::size_t t = 1; t < r.best_f_history.size(); ++t)
-        EXPECT_LE(r.best_f_history[t], r.best_f_history[t - 1]);
+      for (std::size_t t = 1; t < r.best_f_history.size(); ++t) EXPECT_LE(r.best_f_history[t], r.best_f_history[t - 1]);
     }
   }
 }
@@ -156,16 +167,15 @@ TEST(Errors, InvalidInputIsRejected) {
   const auto pso = make_optimiser(Algorithm::PSO);
   const auto f = [](const Point& x) { return x[0]; };
   EXPECT_THROW((void)pso->minimise(Problem{Bounds{{}, {}}, f}, table1_settings(1)), std::invalid_argument);
-  EXPECT_THROW((void)pso->minimise(Problem{Bounds{{0.0}, {1.0, 2.0}}, f}, table1_settings(1)),
-               std::invalid_argument);
+  EXPECT_THROW((void)pso->minimise(Problem{Bounds{{0.0}, {1.0, 2.0}}, f}, table1_settings(1)), std::invalid_argument);
   EXPECT_THROW((void)pso->minimise(Problem{Bounds{{1.0}, {0.0}}, f}, table1_settings(1)), std::invalid_argument);
-  EXPECT_THROW((void)pso->minimise(Problem{Bounds{{0.0}, {std::numeric_limits<double>::infinity()}}, f}, table1_settings(1)),
-               std::invalid_argument);
+  EXPECT_THROW(
+      (void)pso->minimise(Problem{Bounds{{0.0}, {std::numeric_limits<double>::infinity()}}, f}, table1_settings(1)),
+      std::invalid_argument);
   EXPECT_THROW((void)pso->minimise(Problem{cube(1, 0, 1), nullptr}, table1_settings(1)), std::invalid_argument);
   RunSettings bad = table1_settings(1);
   bad.population = 1;
-  EXPECT_THROW((void)make_optimiser(Algorithm::GA)->minimise(Problem{cube(1, 0, 1), f}, bad),
-               std::invalid_argument);
+  EXPECT_THROW((void)make_optimiser(Algorithm::GA)->minimise(Problem{cube(1, 0, 1), f}, bad), std::invalid_argument);
   bad = table1_settings(1);
   bad.iterations = -1;
   EXPECT_THROW((void)pso->minimise(Problem{cube(1, 0, 1), f}, bad), std::invalid_argument);

@@ -65,8 +65,8 @@ TEST_P(VersusRandomSearch, MedianFinalBestBeatsRandomSearchAtEqualEvaluations) {
   const double m_opt = median(optimiser_best);
   const double m_rand = median(random_best);
   std::printf("[ median  ] %-5s %-18s D=%-2zu evals/run %6.1f  median best %11.4g  random %11.4g  ratio %.3f\n",
-              std::string(to_string(algorithm)).c_str(), fn.name, dims, static_cast<double>(evaluations) / 20.0,
-              m_opt, m_rand, m_opt / m_rand);
+              std::string(to_string(algorithm)).c_str(), fn.name, dims, static_cast<double>(evaluations) / 20.0, m_opt,
+              m_rand, m_opt / m_rand);
   EXPECT_LT(m_opt, m_rand) << to_string(algorithm) << " on " << fn.name << " D=" << dims;
 }
 
@@ -74,16 +74,14 @@ std::string case_name(const ::testing::TestParamInfo<Case>& case_info) {
   const Algorithm algorithm = std::get<0>(case_info.param);
   const int function_index = std::get<1>(case_info.param);
   const std::size_t dims = std::get<2>(case_info.param);
-  return std::string(to_string(algorithm)) + "_" + kFunctions[function_index].name + "_" + std::to_string(dims) +
-         "d";
+  return std::string(to_string(algorithm)) + "_" + kFunctions[function_index].name + "_" + std::to_string(dims) + "d";
 }
 
-INSTANTIATE_TEST_SUITE_P(Table1Budget, VersusRandomSearch,
-                         ::testing::Combine(::testing::Values(Algorithm::GA, Algorithm::PSO, Algorithm::PIO,
-                                                              Algorithm::IPIO),
-                                            ::testing::Values(0, 1, 2),
-                                            ::testing::Values(std::size_t{4}, std::size_t{14})),
-                         case_name);
+INSTANTIATE_TEST_SUITE_P(
+    Table1Budget, VersusRandomSearch,
+    ::testing::Combine(::testing::Values(Algorithm::GA, Algorithm::PSO, Algorithm::PIO, Algorithm::IPIO),
+                       ::testing::Values(0, 1, 2), ::testing::Values(std::size_t{4}, std::size_t{14})),
+    case_name);
 
 }  // namespace
 }  // namespace upwash::optim::test

@@ -83,7 +83,8 @@ TEST(Table, RefusalsNameTheKeyAndTheReason) {
   EXPECT_EQ(refusal({"pair=[1, x]"}), "--set pair[1]: expected a number, got 'x'");
   EXPECT_EQ(refusal({"pair=[1, -1]"}), "--set pair: entries must be > 0");
   EXPECT_EQ(refusal({"list=[1, 2, 3, 4]"}), "--set list: expected 1 or count entries");
-  EXPECT_EQ(refusal({"inner.length=3 m"}), "--set inner.length: expected a length (metres, or spans as '2.4b'), got '3 m'");
+  EXPECT_EQ(refusal({"inner.length=3 m"}),
+            "--set inner.length: expected a length (metres, or spans as '2.4b'), got '3 m'");
   EXPECT_EQ(refusal({"nosuch=1"}), "--set nosuch: unknown key");
   EXPECT_EQ(refusal({"gain"}), "--set gain: expected KEY=VALUE");
 }

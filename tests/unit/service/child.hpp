@@ -106,9 +106,7 @@ class Child {
 /// A scenario file for the tests: the paper's single-follower setup, or `yaml` as given.
 class ScenarioFile {
  public:
-  explicit ScenarioFile(const std::string& yaml) : path_("upwash-scenario") {
-    std::ofstream(path_.path()) << yaml;
-  }
+  explicit ScenarioFile(const std::string& yaml) : path_("upwash-scenario") { std::ofstream(path_.path()) << yaml; }
   [[nodiscard]] std::string str() const { return path_.str(); }
 
  private:

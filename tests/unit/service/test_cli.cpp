@@ -48,14 +48,15 @@ TEST(ServiceCli, GivesTheBodyTheLoadedScenarioAndDomainAndReturnsItsCode) {
   std::string err;
   int seen_domain = -1;
   std::string seen_leader;
-  const int code = run_cli({"--scenario", good_scenario().str(), "--domain", "17"},
-                           [&](const ServiceContext& ctx) {
-                             seen_domain = ctx.domain;
-                             seen_leader = ctx.scenario.leader.id;
-                             EXPECT_EQ(ctx.program, "upwash-test");
-                             return 7;
-                           },
-                           err);
+  const int code = run_cli(
+      {"--scenario", good_scenario().str(), "--domain", "17"},
+      [&](const ServiceContext& ctx) {
+        seen_domain = ctx.domain;
+        seen_leader = ctx.scenario.leader.id;
+        EXPECT_EQ(ctx.program, "upwash-test");
+        return 7;
+      },
+      err);
   EXPECT_EQ(code, 7);
   EXPECT_EQ(seen_domain, 17);
   EXPECT_EQ(seen_leader, config::paper_single_scenario().leader.id);
@@ -72,10 +73,10 @@ TEST(ServiceCli, HelpExitsZeroWithoutRunning) {
 
 TEST(ServiceCli, BadArgumentsExitTwoWithOneLine) {
   const std::vector<std::vector<std::string>> cases = {
-      {},                                                                     // --scenario missing
-      {"--scenario", good_scenario().str(), "--bogus"},                      // unknown flag
-      {"--scenario", good_scenario().str(), "--domain", "233"},             // out of range
-      {"--scenario", good_scenario().str(), "--domain", "seven"},           // not a number
+      {},                                                          // --scenario missing
+      {"--scenario", good_scenario().str(), "--bogus"},            // unknown flag
+      {"--scenario", good_scenario().str(), "--domain", "233"},    // out of range
+      {"--scenario", good_scenario().str(), "--domain", "seven"},  // not a number
   };
   for (const auto& args : cases) {
     std::string err;

@@ -26,7 +26,10 @@ long lines(const std::string& text) { return std::count(text.begin(), text.end()
 
 class InvalidDataTest : public ::testing::Test {
  protected:
-  void SetUp() override { log_ = std::tmpfile(); ASSERT_NE(log_, nullptr); }
+  void SetUp() override {
+    log_ = std::tmpfile();
+    ASSERT_NE(log_, nullptr);
+  }
   void TearDown() override { std::fclose(log_); }
   std::FILE* log_ = nullptr;
 };

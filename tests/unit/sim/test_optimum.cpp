@@ -18,7 +18,8 @@ TEST(Optimum, IsAMinimumAndMirrorSymmetric) {
   // No point of a ring around it is lower: it is a local minimum to the search resolution.
   for (int i = 0; i < 16; ++i) {
     const double ang = i * 3.14159265358979 / 8, r = 0.002 * b;
-    const double f = model.follower_coefficients(a, a, {x, left.y_m + r * std::cos(ang), left.z_m + r * std::sin(ang)}).delta_cd;
+    const double f =
+        model.follower_coefficients(a, a, {x, left.y_m + r * std::cos(ang), left.z_m + r * std::sin(ang)}).delta_cd;
     EXPECT_GE(f, left.delta_cd) << i;
   }
   // And no grid point of the whole side is lower (global).

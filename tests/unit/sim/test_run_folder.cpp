@@ -59,7 +59,8 @@ TEST(RunFolder, UnwritableFolderIsRefusedWithItsPath) {
 
 TEST(RunFolder, DistributedRunsAlsoKeepRepliesAndAircraft) {
   const config::Scenario sc = config::paper_single_scenario();
-  const auto dir = std::filesystem::temp_directory_path() / ("upwash_run_folder_dds_test_" + std::to_string(::getpid()));
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("upwash_run_folder_dds_test_" + std::to_string(::getpid()));
   std::filesystem::remove_all(dir);
   {
     sim::RunFolderWriter writer(dir, sc, sim::RunKind::Distributed);
@@ -89,7 +90,8 @@ TEST(RunFolder, DistributedRunsAlsoKeepRepliesAndAircraft) {
 
 TEST(RunFolder, InProcessRunsHaveNoReplies) {
   const config::Scenario sc = config::paper_single_scenario();
-  const auto dir = std::filesystem::temp_directory_path() / ("upwash_run_folder_sim_test_" + std::to_string(::getpid()));
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("upwash_run_folder_sim_test_" + std::to_string(::getpid()));
   std::filesystem::remove_all(dir);
   sim::RunFolderWriter writer(dir, sc);
   EXPECT_FALSE(std::filesystem::exists(dir / "drag_replies.csv"));

@@ -49,7 +49,7 @@ TEST(RunTally, RebuildsTheInProcessResultToTheLastBit) {
     ASSERT_EQ(records.commands[i].tick, s.tick + 1);
     ASSERT_EQ(records.states[i].tick, s.tick);
     tally.add(i % n, s.tick, s.relative_m, s.delta_cd_true, records.commands[i].command_m,
-                records.states[i].estimate.covariance);
+              records.states[i].estimate.covariance);
   }
   const RunResult got = tally.finish(sc.ticks());
 

@@ -35,12 +35,11 @@ TEST(TuningSpace, FourteenLog10DimensionsWithThePaperWidths) {
   for (std::size_t d = 0; d < 4; ++d) EXPECT_DOUBLE_EQ(b.upper[d] - b.lower[d], 5.0) << "Q spans 5 decades";
   for (std::size_t d = 4; d < 14; ++d) EXPECT_DOUBLE_EQ(b.upper[d] - b.lower[d], 3.0) << "R spans 3 decades";
   // Centred on the project's working defaults.
-  const study::NoiseCovariances centre = space.decode(
-      [&] {
-        optim::Point x;
-        for (std::size_t d = 0; d < 14; ++d) x.push_back(0.5 * (b.lower[d] + b.upper[d]));
-        return x;
-      }());
+  const study::NoiseCovariances centre = space.decode([&] {
+    optim::Point x;
+    for (std::size_t d = 0; d < 14; ++d) x.push_back(0.5 * (b.lower[d] + b.upper[d]));
+    return x;
+  }());
   const study::NoiseCovariances defaults = project_defaults();
   for (int i = 0; i < 4; ++i) EXPECT_NEAR(centre.q_diag[i] / defaults.q_diag[i], 1.0, 1e-12);
   for (double r : centre.r_diag) EXPECT_NEAR(r / defaults.r_diag[0], 1.0, 1e-12);
@@ -113,7 +112,6 @@ TEST(TuningProblem, BothStartsAreFlownAndSummed) {
   EXPECT_DOUBLE_EQ(e.j_sum, e.starts[0].j + e.starts[1].j);
   EXPECT_NE(e.starts[0].j, e.starts[1].j);
 }
-
 
 TEST(TuningProblem, SamePointSameFitnessOnAnyThread) {
   const study::TuningProblem problem = small_problem();

@@ -37,7 +37,8 @@ TEST(MonteCarlo, StartsAreDrawnInTheRegionOnEachFollowersSide) {
       EXPECT_LE(std::abs(p.y()), region.y_abs_max_b * kSpan);
       EXPECT_GE(p.z(), region.z_min_b * kSpan);
       EXPECT_LE(p.z(), region.z_max_b * kSpan);
-      EXPECT_EQ(study::envelope_excess_m(sc.followers[k].envelope, p), 0.0) << "the default region is inside the envelope";
+      EXPECT_EQ(study::envelope_excess_m(sc.followers[k].envelope, p), 0.0)
+          << "the default region is inside the envelope";
     }
     EXPECT_EQ(starts, study::monte_carlo_starts(sc, region, 4, i)) << "run i's starts depend on (seed, i) only";
     EXPECT_NE(starts, study::monte_carlo_starts(sc, region, 5, i));
@@ -68,8 +69,10 @@ TEST(MonteCarlo, APlantedEnvelopeViolationIsCounted) {
   config::Scenario sc = paper_3uav();
   sc.duration_s = 0.5;
   for (config::FollowerSpec& f : sc.followers) {
-    if (f.start_m.y() > 0) f.envelope.y_max_m = 1.2 * kSpan;
-    else f.envelope.y_min_m = -1.2 * kSpan;
+    if (f.start_m.y() > 0)
+      f.envelope.y_max_m = 1.2 * kSpan;
+    else
+      f.envelope.y_min_m = -1.2 * kSpan;
   }
   const study::MonteCarloResult r = study::run_monte_carlo(sc, quick_settings(3));
   EXPECT_EQ(r.summary.runs, 3);

@@ -71,10 +71,16 @@ TEST(TunedFile, AppliedToAScenarioSurvivesItsResolvedYaml) {
   const study::NoiseCovariances c = awkward_values();
   EXPECT_EQ(study::apply_to_newton_raphson_followers(sc, c), 1);
   const config::Scenario back = config::parse_scenario(config::to_yaml(sc), "resolved.yaml");
-  for (int i = 0; i < 4; ++i) EXPECT_NEAR(back.followers[0].controller.params<esc::NewtonRaphsonParams>().filter.q_diag[i] / c.q_diag[i], 1.0, 1e-9);
+  for (int i = 0; i < 4; ++i)
+    EXPECT_NEAR(back.followers[0].controller.params<esc::NewtonRaphsonParams>().filter.q_diag[i] / c.q_diag[i], 1.0,
+                1e-9);
   ASSERT_EQ(back.followers[0].controller.params<esc::NewtonRaphsonParams>().filter.r_diag.size(), 10u);
-  for (std::size_t n = 0; n < 10; ++n) EXPECT_NEAR(back.followers[0].controller.params<esc::NewtonRaphsonParams>().filter.r_diag[n] / c.r_diag[n], 1.0, 1e-9);
-  EXPECT_EQ(back.followers[1].controller.params<esc::NewtonRaphsonParams>().filter.q_diag, esc::NewtonRaphsonParams{}.filter.q_diag) << "the classic follower is left alone";
+  for (std::size_t n = 0; n < 10; ++n)
+    EXPECT_NEAR(back.followers[0].controller.params<esc::NewtonRaphsonParams>().filter.r_diag[n] / c.r_diag[n], 1.0,
+                1e-9);
+  EXPECT_EQ(back.followers[1].controller.params<esc::NewtonRaphsonParams>().filter.q_diag,
+            esc::NewtonRaphsonParams{}.filter.q_diag)
+      << "the classic follower is left alone";
 }
 
 TEST(TunedFile, RSizeMustFitTheDifferences) {

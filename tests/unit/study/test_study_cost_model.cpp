@@ -36,7 +36,7 @@ TEST(StudyCostModel, TunedFiguresOnTheTableMatchTheWakeModel) {
   const study::TuningProblem table(sc, study::CostSource::Table), wake(sc, study::CostSource::WakeModel);
   const esc::NewtonRaphsonParams nr;
   for (const study::NoiseCovariances& c : {study::NoiseCovariances{nr.filter.q_diag, nr.filter.r_diag},
-                                         study::NoiseCovariances{nr.filter.q_diag * 3e-3, {3e-19}}}) {
+                                           study::NoiseCovariances{nr.filter.q_diag * 3e-3, {3e-19}}}) {
     const study::TuningEvaluation t = table.evaluate(c), w = wake.evaluate(c);
     EXPECT_NEAR(t.j_sum / w.j_sum, 1.0, 0.05);
     ASSERT_EQ(t.starts.size(), 2u);

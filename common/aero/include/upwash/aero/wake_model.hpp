@@ -18,12 +18,12 @@ namespace upwash::aero {
 
 /// Flight condition and geometry of one aircraft (paper section 5.1 values as defaults).
 struct AircraftParams {
-  double speed_mps = 152.0;             ///< airspeed V_inf [m/s]
+  double speed_mps = 152.0;                ///< airspeed V_inf [m/s]
   double alpha_rad = 0.07853981633974483;  ///< angle of attack = pitch in level flight [rad] (4.5 deg)
-  double lift_coefficient = 0.2134;     ///< C_L [-]
-  double span_m = 9.144;                ///< b [m]
-  double area_m2 = 27.8709;             ///< S [m^2]
-  double oswald = 0.95;                 ///< e0 [-]
+  double lift_coefficient = 0.2134;        ///< C_L [-]
+  double span_m = 9.144;                   ///< b [m]
+  double area_m2 = 27.8709;                ///< S [m^2]
+  double oswald = 0.95;                    ///< e0 [-]
 
   double aspect_ratio() const { return span_m * span_m / area_m2; }
   /// Root circulation Gamma0 = 2 V S C_L / (b pi) [m^2/s] (eq. (1)).
@@ -35,9 +35,12 @@ struct AircraftParams {
 /// How to read the printed equations; defaults are DESIGN.md section 5.
 struct WakeOptions {
   enum class Strength { TrailingDensity, LiteralGamma };  ///< -dGamma/dy_c (default) or Gamma(y_c) as printed
-  enum class Signs { BiotSavart, Printed };               ///< signs checked against a filament sum, or eqs. (2), (3) as printed
-  enum class Axes { Wind, Body };                         ///< trailing filaments along velocity (default) or body x
-  enum class Placement { TipToTip, Midpoints };           ///< N stations from tip to tip inclusive, or at N equal-segment midpoints
+  enum class Signs { BiotSavart, Printed };  ///< signs checked against a filament sum, or eqs. (2), (3) as printed
+  enum class Axes { Wind, Body };            ///< trailing filaments along velocity (default) or body x
+  enum class Placement {
+    TipToTip,
+    Midpoints
+  };  ///< N stations from tip to tip inclusive, or at N equal-segment midpoints
   enum class ClaUnit { PerDegree, PerRadian };
 
   /// Gauss-Legendre nodes per integral used when quadrature_nodes == 0, for points at least half a
@@ -55,14 +58,14 @@ struct WakeOptions {
   Signs signs = Signs::BiotSavart;
   Axes axes = Axes::Wind;
   Placement placement = Placement::TipToTip;
-  double core_radius_b = 0.05;        ///< r_c in generator spans (eq. (3) denominator only)
-  double kappa = 1.0;                 ///< decay of wake strength [-]
-  double mu = 1.6;                    ///< filament interaction coefficient [-]
-  double lift_slope = 0.0489;         ///< C_Lalpha, in lift_slope_unit
+  double core_radius_b = 0.05;  ///< r_c in generator spans (eq. (3) denominator only)
+  double kappa = 1.0;           ///< decay of wake strength [-]
+  double mu = 1.6;              ///< filament interaction coefficient [-]
+  double lift_slope = 0.0489;   ///< C_Lalpha, in lift_slope_unit
   ClaUnit lift_slope_unit = ClaUnit::PerDegree;
-  int stations = 21;                  ///< N statistical points on the follower's quarter-chord line
-  double follower_span_b = 1.0;       ///< station line length in follower spans (1 = its own span)
-  int quadrature_nodes = 0;           ///< Gauss-Legendre nodes per integral; 0 = the accuracy-checked default
+  int stations = 21;             ///< N statistical points on the follower's quarter-chord line
+  double follower_span_b = 1.0;  ///< station line length in follower spans (1 = its own span)
+  int quadrature_nodes = 0;      ///< Gauss-Legendre nodes per integral; 0 = the accuracy-checked default
 
   /// Set one option by name, e.g. set("core_radius_b", "0.1"), set("strength", "literal").
   /// Throws std::invalid_argument naming the option and the reason on an unknown name or bad value.
@@ -124,8 +127,7 @@ class WakeModel {
   double station_offset_m(const AircraftParams& follower, int index) const;
 
   /// Eqs. (4), (5) from the wind-axis upwash V_Z [m/s] at each station (follower's own C_L, e0, AR).
-  InducedCoefficients coefficients_from_upwash(const AircraftParams& follower,
-                                               const double* vz_mps, int count) const;
+  InducedCoefficients coefficients_from_upwash(const AircraftParams& follower, const double* vz_mps, int count) const;
 
   /// Eqs. (4), (5) from the station mean of V_Z [m/s] (eq. (4) is linear in V_Z, so the mean is all it needs).
   InducedCoefficients coefficients_from_mean_upwash(const AircraftParams& follower, double mean_vz_mps) const;

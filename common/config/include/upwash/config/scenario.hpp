@@ -22,10 +22,12 @@ enum class AutopilotKind { Ideal, SecondOrder };
 enum class PathKind { Straight, Meander };
 
 /// Each enum's words in scenario files (the controllers' words are their registration: esc/controllers.hpp).
-inline constexpr std::array<params::Word<ClockMode>, 2> kClockWords{{{"lockstep", ClockMode::Lockstep}, {"wall", ClockMode::Wall}}};
+inline constexpr std::array<params::Word<ClockMode>, 2> kClockWords{
+    {{"lockstep", ClockMode::Lockstep}, {"wall", ClockMode::Wall}}};
 inline constexpr std::array<params::Word<AutopilotKind>, 2> kAutopilotWords{
     {{"ideal", AutopilotKind::Ideal}, {"second-order", AutopilotKind::SecondOrder}}};
-inline constexpr std::array<params::Word<PathKind>, 2> kPathWords{{{"straight", PathKind::Straight}, {"meander", PathKind::Meander}}};
+inline constexpr std::array<params::Word<PathKind>, 2> kPathWords{
+    {{"straight", PathKind::Straight}, {"meander", PathKind::Meander}}};
 
 /// The formation's leader.
 struct LeaderSpec {
@@ -42,7 +44,7 @@ struct FollowerSpec {
   std::string id;
   aero::AircraftParams aircraft;
   Eigen::Vector3d start_m = Eigen::Vector3d::Zero();  ///< start offset in the leader's body frame [m]
-  esc::ControllerSettings controller;  ///< which controller flies, and every controller's parameters
+  esc::ControllerSettings controller;                 ///< which controller flies, and every controller's parameters
   esc::EnvelopeLimits envelope;
   AutopilotKind autopilot = AutopilotKind::Ideal;
   flight::SecondOrderParams second_order;

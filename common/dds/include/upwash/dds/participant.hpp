@@ -19,9 +19,9 @@ inline constexpr std::int32_t kMaxDomainId = 232;
 
 /// How to join a domain.
 struct ParticipantOptions {
-  std::int32_t domain_id = 0;  ///< 0 .. kMaxDomainId; each test and each run uses its own
-  std::string name = "upwash"; ///< shown by discovery tools, e.g. "uav/uav2"
-  QosOptions qos{};            ///< deadline and liveliness for every endpoint of this participant
+  std::int32_t domain_id = 0;   ///< 0 .. kMaxDomainId; each test and each run uses its own
+  std::string name = "upwash";  ///< shown by discovery tools, e.g. "uav/uav2"
+  QosOptions qos{};             ///< deadline and liveliness for every endpoint of this participant
 };
 
 /// Membership of one DDS domain. Writers, readers and wait sets are created

@@ -36,8 +36,8 @@ enum class Durability { volatile_, transient_local };
 struct TopicQos {
   Reliability reliability = Reliability::reliable;
   Durability durability = Durability::volatile_;
-  std::int32_t history_depth = 1;    ///< KEEP_LAST depth, counted per instance (per key)
-  std::int32_t max_instances = 1;    ///< keys one writer or reader holds at once
+  std::int32_t history_depth = 1;                ///< KEEP_LAST depth, counted per instance (per key)
+  std::int32_t max_instances = 1;                ///< keys one writer or reader holds at once
   std::chrono::nanoseconds deadline{0};          ///< zero: infinite
   std::chrono::nanoseconds liveliness_lease{0};  ///< zero: infinite; kind AUTOMATIC
   std::chrono::nanoseconds max_blocking{0};      ///< longest a reliable write() may block

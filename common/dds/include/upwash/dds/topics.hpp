@@ -35,9 +35,9 @@ inline constexpr std::array<Topic, kTopicCount> kAllTopics = {
 /// defined for types that are not messages.
 template <class Msg>
 struct TopicOf;
-#define UPWASH_DDS_TOPIC_OF(Msg) \
-  template <>                         \
-  struct TopicOf<Msg> {               \
+#define UPWASH_DDS_TOPIC_OF(Msg)               \
+  template <>                                  \
+  struct TopicOf<Msg> {                        \
     static constexpr Topic value = Topic::Msg; \
   };
 UPWASH_DDS_FOR_EACH_MESSAGE(UPWASH_DDS_TOPIC_OF)

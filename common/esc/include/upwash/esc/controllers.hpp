@@ -26,8 +26,8 @@ const params::Table<EnvelopeLimits>& envelope_table();
 
 /// One kind of controller.
 struct ControllerType {
-  std::string word;   ///< "nr": the `controller:` value and the key of its parameters
-  std::string title;  ///< what it is, for help and the key lists
+  std::string word;             ///< "nr": the `controller:` value and the key of its parameters
+  std::string title;            ///< what it is, for help and the key lists
   std::type_index params_type;  ///< the type of its parameters
   std::function<std::any()> defaults;
   /// Reads its parameters (held in the std::any) from `source`.
@@ -53,11 +53,16 @@ ControllerType register_controller(std::string word, std::string title, const pa
                                    std::unique_ptr<ExtremumSeeker> (*make)(const P&, const EnvelopeLimits&, double)) {
   const params::Table<P>* t = &table;
   return ControllerType{
-      std::move(word), std::move(title), std::type_index(typeid(P)), [] { return std::any(P{}); },
+      std::move(word),
+      std::move(title),
+      std::type_index(typeid(P)),
+      [] { return std::any(P{}); },
       [t](std::any& p, params::Source& s, const params::Context& c) { t->read(std::any_cast<P&>(p), s, c); },
       [t](const std::any& p) { return t->inline_yaml(std::any_cast<const P&>(p)); },
       [t] { return t->describe(P{}); },
-      [make](const std::any& p, const EnvelopeLimits& env, double dt_s) { return make(std::any_cast<const P&>(p), env, dt_s); }};
+      [make](const std::any& p, const EnvelopeLimits& env, double dt_s) {
+        return make(std::any_cast<const P&>(p), env, dt_s);
+      }};
 }
 
 /// A follower's controller: which registered controller flies, and the parameters of every one

@@ -48,9 +48,9 @@ class DifferenceKalmanFilter {
   using Covariance = Eigen::Matrix<double, kSize, kSize>;
 
   struct Config {
-    int differences = 10;        ///< N: delayed differences per measurement
-    State s0 = State::Zero();    ///< initial state
-    double p0 = 1e-6;            ///< initial covariance P0 = p0 I
+    int differences = 10;      ///< N: delayed differences per measurement
+    State s0 = State::Zero();  ///< initial state
+    double p0 = 1e-6;          ///< initial covariance P0 = p0 I
     // No default Q, R here: they live with each controller's parameters (NewtonRaphsonParams,
     // ClassicEkfParams), so there is one place to retune them.
     State q_diag = State::Zero();  ///< process noise Q per tick (diagonal)
@@ -131,7 +131,7 @@ class DifferenceKalmanFilter {
       corrected = true;
     }
     P_ = (0.5 * (P_ + P_.transpose())).eval();  // eval: transpose() aliases P_
-    if (!s_.allFinite() || !P_.allFinite()) {  // e.g. a huge but finite cost: undo, never poison the state
+    if (!s_.allFinite() || !P_.allFinite()) {   // e.g. a huge but finite cost: undo, never poison the state
       s_ = s_before;
       P_ = p_before;
       ++rejected_updates_;

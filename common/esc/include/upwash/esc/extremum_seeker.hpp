@@ -68,12 +68,12 @@ enum class HessianGuard {
   Raw,         ///< the paper's -gamma g_i / H_ii, only |H_ii| floored to avoid division by zero
 };
 /// HessianGuard's words in files and on the command line.
-inline constexpr std::array<params::Word<HessianGuard>, 2> kHessianGuardWords{{
-    {"saddle-free", HessianGuard::SaddleFree}, {"raw", HessianGuard::Raw}}};
+inline constexpr std::array<params::Word<HessianGuard>, 2> kHessianGuardWords{
+    {{"saddle-free", HessianGuard::SaddleFree}, {"raw", HessianGuard::Raw}}};
 
 /// Paper section 5.2 Newton-Raphson ESC with an EKF on s = [g1, g2, H11, H22].
 struct NewtonRaphsonParams {
-  double gamma = 4e-4;              ///< Newton step size per tick [-]
+  double gamma = 4e-4;  ///< Newton step size per tick [-]
   /// The EKF: N delayed differences, s0 (the paper's), P0 = p0 I, Q and R (one value for all rows
   /// or one per difference); this project's default Q, R are set in newton_raphson_esc.cpp.
   NewtonRaphsonFilter::Config filter;
@@ -87,8 +87,8 @@ struct NewtonRaphsonParams {
 
 /// Classic EKF ESC: EKF on the gradient only, centre integrated: c -= gain g dt.
 struct ClassicEkfParams {
-  double gain = 3e4;                ///< integral gain [m^2/s per unit gradient]
-  GradientFilter::Config filter;    ///< the EKF on [g1, g2]; defaults set in classic_ekf_esc.cpp
+  double gain = 3e4;              ///< integral gain [m^2/s per unit gradient]
+  GradientFilter::Config filter;  ///< the EKF on [g1, g2]; defaults set in classic_ekf_esc.cpp
   Dither dither;
   SampleGate gate;
   /// Paper values (section 5.3) and this project's default Q, R (see classic_ekf_esc.cpp).
@@ -97,8 +97,8 @@ struct ClassicEkfParams {
 
 /// Perturbation ESC: high-pass, demodulate with the dither, integrate: c -= gain xi dt.
 struct PerturbationParams {
-  double highpass_rps = 5.0;        ///< cost high-pass corner [rad/s]
-  double gain = 1e6;                ///< integral gain [m/s per unit demodulated cost]
+  double highpass_rps = 5.0;  ///< cost high-pass corner [rad/s]
+  double gain = 1e6;          ///< integral gain [m/s per unit demodulated cost]
   Dither dither;
   SampleGate gate;
 };
@@ -130,7 +130,8 @@ class ExtremumSeeker {
 /// reset(start) before the first step. Anti-windup: the internal centre is kept in the envelope's
 /// static region and moves no faster than its rate cap, so it never runs ahead of where the
 /// aircraft can follow; every command then passes SafetyEnvelope::apply.
-std::unique_ptr<ExtremumSeeker> make_newton_raphson(const NewtonRaphsonParams& p, const EnvelopeLimits& env, double dt_s);
+std::unique_ptr<ExtremumSeeker> make_newton_raphson(const NewtonRaphsonParams& p, const EnvelopeLimits& env,
+                                                    double dt_s);
 std::unique_ptr<ExtremumSeeker> make_classic_ekf(const ClassicEkfParams& p, const EnvelopeLimits& env, double dt_s);
 std::unique_ptr<ExtremumSeeker> make_perturbation(const PerturbationParams& p, const EnvelopeLimits& env, double dt_s);
 

@@ -28,10 +28,10 @@ std::unique_ptr<Autopilot> make_ideal_autopilot();
 
 /// Parameters of a second-order tracking loop with rate and acceleration limits.
 struct SecondOrderParams {
-  double natural_freq_rps = 2.0;   ///< bandwidth of the position loop [rad/s]
-  double damping = 0.9;            ///< damping ratio [-]
-  double rate_limit_mps = 5.0;     ///< largest speed relative to the moving target [m/s]
-  double accel_limit_mps2 = 5.0;   ///< largest acceleration relative to the target [m/s^2]
+  double natural_freq_rps = 2.0;  ///< bandwidth of the position loop [rad/s]
+  double damping = 0.9;           ///< damping ratio [-]
+  double rate_limit_mps = 5.0;    ///< largest speed relative to the moving target [m/s]
+  double accel_limit_mps2 = 5.0;  ///< largest acceleration relative to the target [m/s^2]
 };
 
 /// A second-order autopilot: the aircraft flies at the feed-forward velocity plus a correction u,

@@ -19,8 +19,8 @@ class Follower {
   /// `start_rel_m`: start offset in the leader's body frame (x stays fixed; the ESC moves y, z).
   /// `noise_seed`: seed of this follower's own measurement-noise stream.
   Follower(std::string id, const aero::AircraftParams& params, const Eigen::Vector3d& start_rel_m,
-           std::unique_ptr<Autopilot> autopilot, double noise_std, std::uint64_t noise_seed,
-           const LeaderPath& leader, const aero::AircraftParams& leader_params);
+           std::unique_ptr<Autopilot> autopilot, double noise_std, std::uint64_t noise_seed, const LeaderPath& leader,
+           const aero::AircraftParams& leader_params);
 
   const std::string& id() const { return id_; }
   const aero::AircraftParams& params() const { return params_; }

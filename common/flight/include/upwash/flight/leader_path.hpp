@@ -22,7 +22,6 @@ std::unique_ptr<LeaderPath> make_straight_path(double speed_mps, double altitude
 
 /// A lateral sine meander y = A sin(2 pi t / T) while advancing at speed_mps; heading follows the
 /// path tangent, so the wake (and the optimum) swings with it: the paper's "meandering leader".
-std::unique_ptr<LeaderPath> make_meander_path(double speed_mps, double altitude_m, double amplitude_m,
-                                              double period_s);
+std::unique_ptr<LeaderPath> make_meander_path(double speed_mps, double altitude_m, double amplitude_m, double period_s);
 
 }  // namespace upwash::flight

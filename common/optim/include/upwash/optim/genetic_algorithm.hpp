@@ -9,12 +9,12 @@ namespace upwash::optim {
 /// pair with probability p_c, Gaussian mutation applied to each gene with
 /// probability p_m, and elitism (the best `elites` survive unchanged).
 struct GeneticAlgorithmParams {
-  double crossover_probability = 0.9;  ///< p_c, per pair of parents (Table 1)
-  double mutation_probability = 0.1;   ///< p_m, per gene (Table 1)
-  int tournament_size = 2;             ///< binary tournament
-  double blend_alpha = 0.5;            ///< BLX-0.5: a child gene ~ U[min - a I, max + a I], I = |p1 - p2|
+  double crossover_probability = 0.9;    ///< p_c, per pair of parents (Table 1)
+  double mutation_probability = 0.1;     ///< p_m, per gene (Table 1)
+  int tournament_size = 2;               ///< binary tournament
+  double blend_alpha = 0.5;              ///< BLX-0.5: a child gene ~ U[min - a I, max + a I], I = |p1 - p2|
   double mutation_sigma_fraction = 0.1;  ///< Gaussian step sigma = this * (upper - lower)
-  int elites = 1;                      ///< copied into the next generation without re-evaluation
+  int elites = 1;                        ///< copied into the next generation without re-evaluation
 };
 
 /// Generational GA. Each generation evaluates population - elites children; a child that

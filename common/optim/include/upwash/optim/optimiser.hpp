@@ -76,13 +76,13 @@ struct Problem {
 
 /// Settings common to all optimisers; the defaults are the paper's Table 1 / section 5.2.
 struct RunSettings {
-  int population = 32;         ///< individuals per generation (pigeons, particles, chromosomes)
-  int iterations = 15;         ///< generations after the initial population
-  std::uint64_t seed = 1;      ///< the only source of randomness
-  int threads = 1;             ///< fitness-evaluation workers (incl. the caller); 0 = all hardware
-                               ///< threads; never more than the population
+  int population = 32;            ///< individuals per generation (pigeons, particles, chromosomes)
+  int iterations = 15;            ///< generations after the initial population
+  std::uint64_t seed = 1;         ///< the only source of randomness
+  int threads = 1;                ///< fitness-evaluation workers (incl. the caller); 0 = all hardware
+                                  ///< threads; never more than the population
   bool record_population = true;  ///< keep every generation's positions and fitness (fig 7)
-  ProgressCallback progress;   ///< optional
+  ProgressCallback progress;      ///< optional
 };
 
 /// One evaluated generation.
@@ -96,12 +96,12 @@ struct GenerationRecord {
 
 /// Outcome of one run.
 struct Result {
-  std::string algorithm;               ///< "ga", "pso", "pio", "ipio", "random"
-  Point best_x;                        ///< best point ever evaluated
+  std::string algorithm;                                    ///< "ga", "pso", "pio", "ipio", "random"
+  Point best_x;                                             ///< best point ever evaluated
   double best_f = std::numeric_limits<double>::infinity();  ///< its fitness; +inf if none was finite
-  std::vector<double> best_f_history;  ///< best-so-far after each iteration, [0] = initial population
+  std::vector<double> best_f_history;         ///< best-so-far after each iteration, [0] = initial population
   std::vector<GenerationRecord> generations;  ///< one per iteration if RunSettings::record_population
-  long evaluations = 0;                ///< fitness calls actually made
+  long evaluations = 0;                       ///< fitness calls actually made
 };
 
 /// A population-based minimiser over a box.

@@ -11,10 +11,10 @@ namespace upwash::optim {
 /// vmax_d = max_velocity_fraction * (upper_d - lower_d). A particle that hits a bound
 /// is clamped onto it and that velocity component is set to zero (absorbing wall).
 struct ParticleSwarmParams {
-  double inertia = 0.4;                 ///< w (Table 1)
-  double cognitive = 2.0;               ///< c1, self learning factor (Table 1)
-  double social = 2.0;                  ///< c2, group learning factor (Table 1)
-  double max_velocity_fraction = 0.2;   ///< velocity clamp, fraction of each dimension's range
+  double inertia = 0.4;                ///< w (Table 1)
+  double cognitive = 2.0;              ///< c1, self learning factor (Table 1)
+  double social = 2.0;                 ///< c2, group learning factor (Table 1)
+  double max_velocity_fraction = 0.2;  ///< velocity clamp, fraction of each dimension's range
 };
 
 /// Global-best PSO; the initial velocities are uniform in [-vmax, vmax].

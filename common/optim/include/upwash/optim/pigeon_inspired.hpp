@@ -80,8 +80,8 @@ inline constexpr double kMaxEq29Weight = 1e6;
 /// where this pull to the origin looks like convergence.) Measured here: in the caller's raw
 /// coordinates or a box-centred frame, IPIO's flock collapses onto that origin: it "solves"
 /// Rastrigin on [-5.12, 5.12]^D exactly, ends at f(0) = D - 1 on Rosenbrock, and is no better
-/// than random search on a sphere whose minimum is not the origin. The default takes the origin at the pigeon's own position X(t-1), which turns
-/// eq. (29) into a displacement, the way eq. (26b) is built:
+/// than random search on a sphere whose minimum is not the origin. The default takes the origin at the pigeon's own
+/// position X(t-1), which turns eq. (29) into a displacement, the way eq. (26b) is built:
 ///   X(t) = X(t-1) + (1 - omega) V(t) + rand sigma (X_gbest - X(t-1)).
 /// It is translation invariant (tested), keeps the velocity term and the sigma-scaled pull
 /// to X_gbest, and is exactly the basic PIO step (eq. (26b)) when omega = 0. Taking the origin

@@ -271,7 +271,9 @@ struct Rows {
   static Row<T> text(std::string key, Access access, std::string help,
                      std::function<std::string(const std::string&)> valid = {}) {
     Row<T> r{std::move(key), "", "", std::move(help), {}, {}, {}, {}, {}};
-    r.parse = [access](T& t, const Value& v, const Context&) { detail::at(access, t) = detail::scalar(v, "expected a string"); };
+    r.parse = [access](T& t, const Value& v, const Context&) {
+      detail::at(access, t) = detail::scalar(v, "expected a string");
+    };
     if (valid)
       r.check = [access, valid](const T& t) {
         const std::string reason = valid(detail::at(access, t));
@@ -298,8 +300,15 @@ struct Rows {
   static Row<T> vector(std::string key, Access access, Entries entries, std::string unit, std::string help) {
     using Vector = std::remove_cvref_t<decltype(detail::at(access, std::declval<T&>()))>;
     constexpr int n = Vector::RowsAtCompileTime;
-    Row<T> r{std::move(key), std::move(unit), entries == Entries::PositiveNumbers ? "entries > 0" : "",
-             std::move(help), {}, {}, {}, {}, {}};
+    Row<T> r{std::move(key),
+             std::move(unit),
+             entries == Entries::PositiveNumbers ? "entries > 0" : "",
+             std::move(help),
+             {},
+             {},
+             {},
+             {},
+             {}};
     r.parse = [access, entries](T& t, const Value& v, const Context& c) {
       const std::string shape = "expected a list of " + std::to_string(n) + " numbers";
       if (v.shape != Value::Shape::List || v.items.size() != static_cast<std::size_t>(n)) throw RowError("", shape);
@@ -315,8 +324,15 @@ struct Rows {
   template <class Access>
   static Row<T> list(std::string key, Access access, Entries entries, std::string unit, std::string help,
                      std::function<std::string(const T&, std::size_t)> size_reason) {
-    Row<T> r{std::move(key), std::move(unit), entries == Entries::PositiveNumbers ? "entries > 0" : "",
-             std::move(help), {}, {}, {}, {}, {}};
+    Row<T> r{std::move(key),
+             std::move(unit),
+             entries == Entries::PositiveNumbers ? "entries > 0" : "",
+             std::move(help),
+             {},
+             {},
+             {},
+             {},
+             {}};
     r.parse = [access, entries, size_reason](T& t, const Value& v, const Context& c) {
       std::vector<double> xs = detail::numbers(v, entries, c, "expected a list of numbers");
       if (const std::string reason = size_reason(t, xs.size()); !reason.empty()) throw RowError("", reason);

@@ -13,14 +13,14 @@ namespace upwash::service {
 
 /// Why a sample was dropped (docs/PROTOCOL.md, "Invalid data").
 enum class Invalid : std::uint8_t {
-  non_finite,       ///< a NaN or infinite number
-  unknown_id,       ///< an aircraft, follower or participant id that is not in the scenario
-  unsolicited,      ///< a reply to a request this process never sent
-  past_tick,        ///< a tick already done (or a second sample for a tick already held)
-  future_tick,      ///< a tick too far ahead, or after the run's last tick
-  mismatch,         ///< disagrees with the scenario (e.g. another AircraftInfo than ours)
-  refused,          ///< the peer answered with an error status
-  late,             ///< came after its deadline (wall-clock runs): valid but too late to use
+  non_finite,   ///< a NaN or infinite number
+  unknown_id,   ///< an aircraft, follower or participant id that is not in the scenario
+  unsolicited,  ///< a reply to a request this process never sent
+  past_tick,    ///< a tick already done (or a second sample for a tick already held)
+  future_tick,  ///< a tick too far ahead, or after the run's last tick
+  mismatch,     ///< disagrees with the scenario (e.g. another AircraftInfo than ours)
+  refused,      ///< the peer answered with an error status
+  late,         ///< came after its deadline (wall-clock runs): valid but too late to use
 };
 inline constexpr std::size_t kInvalidKinds = 8;
 

@@ -137,7 +137,7 @@ class ServiceRuntime {
   std::vector<dds::ReaderBase*> step_readers_;
   Step step_;
   Deadline deadline_;
-  std::mutex step_mutex_;                   ///< held while the step or the housekeeping runs
+  std::mutex step_mutex_;  ///< held while the step or the housekeeping runs
   std::atomic<bool> step_requested_{false};
   SteadyClock::time_point planned_wake_{};  ///< when run()'s thread next looks (step lock)
   std::vector<dds::RunControl> run_control_samples_;

@@ -16,13 +16,13 @@ struct TrackPoint {
 
 /// What the paper's Fig. 9 compares, in spans and seconds.
 struct ConvergenceMetrics {
-  bool converged = false;        ///< within the radius at the end, having entered it and stayed
-  double t_converge_s = -1.0;    ///< first time after which it stays within the radius; -1 if never
+  bool converged = false;      ///< within the radius at the end, having entered it and stayed
+  double t_converge_s = -1.0;  ///< first time after which it stays within the radius; -1 if never
   Eigen::Vector2d final_b = Eigen::Vector2d::Zero();  ///< last (y, z) [spans]
-  double final_error_b = 0.0;    ///< distance of the last position from the optimum [spans]
-  double overshoot_b = 0.0;      ///< largest travel past the optimum along the start->optimum line [spans]
-  double max_step_b = 0.0;       ///< largest change of the command in one tick [spans]
-  double total_variation_b = 0.0;  ///< sum of |command change| over the run [spans]
+  double final_error_b = 0.0;                         ///< distance of the last position from the optimum [spans]
+  double overshoot_b = 0.0;           ///< largest travel past the optimum along the start->optimum line [spans]
+  double max_step_b = 0.0;            ///< largest change of the command in one tick [spans]
+  double total_variation_b = 0.0;     ///< sum of |command change| over the run [spans]
   double mean_delta_cd_last_s = 0.0;  ///< mean true Delta C_D over the last second
 };
 

@@ -26,8 +26,8 @@ struct SampleRecord {
   double t_s = 0.0;
   std::string id;
   Eigen::Vector3d relative_m = Eigen::Vector3d::Zero();  ///< offset in the leader's body frame
-  double cost = 0.0;           ///< measured Delta C_D (with noise)
-  double delta_cd_true = 0.0;  ///< noise-free Delta C_D
+  double cost = 0.0;                                     ///< measured Delta C_D (with noise)
+  double delta_cd_true = 0.0;                            ///< noise-free Delta C_D
   double delta_cl = 0.0;
 };
 

@@ -54,8 +54,9 @@ void write_aircraft(const std::filesystem::path& dir, const std::vector<Aircraft
 
 /// Writes summary.json: vendor, processes and per-follower results (converged, t_converge_s,
 /// final_offset_b, drag_reduction_pct, plus the optimum and the other convergence figures).
-void write_summary(const std::filesystem::path& dir, const std::string& vendor, const std::vector<ProcessRecord>& processes,
-                   const config::Scenario& scenario, const RunResult& result);
+void write_summary(const std::filesystem::path& dir, const std::string& vendor,
+                   const std::vector<ProcessRecord>& processes, const config::Scenario& scenario,
+                   const RunResult& result);
 
 /// The summary as a printable table (one row per follower).
 std::string summary_table(const config::Scenario& scenario, const RunResult& result);

@@ -21,12 +21,12 @@ inline const Eigen::Vector4d kEq30Weights{100.0, 100.0, 1.0, 1.0};
 /// How one follower did.
 struct FollowerResult {
   std::string id;
-  Optimum optimum;               ///< the optimum on its side at its x (global search)
+  Optimum optimum;  ///< the optimum on its side at its x (global search)
   ConvergenceMetrics metrics;
   Eigen::Vector3d final_offset_b = Eigen::Vector3d::Zero();  ///< last offset in the leader's body frame [spans]
-  double drag_reduction_pct = 0.0;  ///< mean over the last second, % of its own induced drag
-  std::vector<TrackPoint> track;    ///< every tick (kept only when asked)
-  double fitness_j = 0.0;           ///< eq. (30) with kEq30Weights: sum of weighted P diag * dt
+  double drag_reduction_pct = 0.0;                           ///< mean over the last second, % of its own induced drag
+  std::vector<TrackPoint> track;                             ///< every tick (kept only when asked)
+  double fitness_j = 0.0;  ///< eq. (30) with kEq30Weights: sum of weighted P diag * dt
 };
 
 /// How a run went.

@@ -12,10 +12,10 @@ namespace upwash::study {
 
 /// The region and resolution of a table.
 struct CostTableSpec {
-  double x_m = 0.0;                  ///< longitudinal offset in the leader's body frame
+  double x_m = 0.0;  ///< longitudinal offset in the leader's body frame
   double y_min_m = 0.0, y_max_m = 0.0;
   double z_min_m = 0.0, z_max_m = 0.0;
-  double step_m = 0.0;               ///< node spacing
+  double step_m = 0.0;  ///< node spacing
 };
 
 /// Delta C_D of one follower behind one leader on a (y, z) rectangle.
@@ -29,7 +29,9 @@ class CostTable {
   const CostTableSpec& spec() const { return spec_; }
 
  private:
-  struct Node { double f, fy, fz, fyz; };
+  struct Node {
+    double f, fy, fz, fyz;
+  };
   const Node& node(int i, int j) const { return nodes_[static_cast<std::size_t>(i) * nz_ + j]; }
   CostTableSpec spec_;
   int ny_ = 0, nz_ = 0;

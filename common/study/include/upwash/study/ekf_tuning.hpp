@@ -42,10 +42,10 @@ namespace upwash::study {
 /// The box the optimisers search, in log10 of each diagonal entry of Q and R.
 struct TuningSpace {
   Eigen::Vector4d q_centre_log10{-9.0, -9.0, -13.0, -13.0};  ///< box centre for Q [log10]
-  double r_centre_log10 = -17.0;                              ///< box centre for every R_n [log10]
-  double q_half_width_decades = 2.5;                          ///< paper: Q spans 5 decades
-  double r_half_width_decades = 1.5;                          ///< paper: R spans 3 decades
-  int r_entries = 10;                                         ///< one per delayed difference (N)
+  double r_centre_log10 = -17.0;                             ///< box centre for every R_n [log10]
+  double q_half_width_decades = 2.5;                         ///< paper: Q spans 5 decades
+  double r_half_width_decades = 1.5;                         ///< paper: R spans 3 decades
+  int r_entries = 10;                                        ///< one per delayed difference (N)
 
   /// The box centred on `nr`'s Q and R (the geometric mean of its R entries), one R per difference.
   static TuningSpace centred_on(const esc::NewtonRaphsonParams& nr);
@@ -74,7 +74,7 @@ struct TuningFitnessSettings {
 /// One start's part of a fitness evaluation.
 struct StartOutcome {
   Eigen::Vector2d start_b = Eigen::Vector2d::Zero();
-  double j = 0.0;              ///< eq. (30) over the run
+  double j = 0.0;  ///< eq. (30) over the run
   bool converged = false;
   double t_converge_s = -1.0;  ///< -1 if it did not converge
   double final_error_b = 0.0;  ///< distance from the optimum at the end [spans]
@@ -126,11 +126,11 @@ class TuningProblem {
 /// How one algorithm is run.
 struct TuningRunSettings {
   optim::Algorithm algorithm = optim::Algorithm::IPIO;
-  int repeats = 10;          ///< independent runs, seeds seed, seed + 1, ...
+  int repeats = 10;  ///< independent runs, seeds seed, seed + 1, ...
   std::uint64_t seed = 1;
-  int threads = 0;           ///< fitness workers; 0 = all cores
-  int population = 32;       ///< Table 1
-  int iterations = 15;       ///< Table 1 (PIO/IPIO: 12 map-and-compass + 3 landmark)
+  int threads = 0;                 ///< fitness workers; 0 = all cores
+  int population = 32;             ///< Table 1
+  int iterations = 15;             ///< Table 1 (PIO/IPIO: 12 map-and-compass + 3 landmark)
   bool record_population = false;  ///< keep every generation (fig 7)
   /// Called after each optimiser iteration of each repeat: (iterations done, total) over all repeats.
   std::function<void(int done, int total)> progress;

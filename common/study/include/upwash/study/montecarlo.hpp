@@ -42,7 +42,7 @@ struct MonteCarloSettings {
   StartRegion region;
   CostSource source = CostSource::Table;
   double table_step_b = kStudyTableStep_b;  ///< node spacing of the cost table [spans]
-  int path_every_ticks = 0;  ///< keep every n-th tick of each path (0: no paths)
+  int path_every_ticks = 0;                 ///< keep every n-th tick of each path (0: no paths)
   double envelope_tolerance_m = 1e-9;
   std::function<void(int done, int total)> progress;  ///< after each run (serialised; any thread)
 };

@@ -63,8 +63,8 @@ class StudyContext {
   CostSource source_;
   std::vector<sim::Optimum> optima_;
   std::vector<std::shared_ptr<const CostTable>> tables_;  // per follower (shared between equal x)
-  std::shared_ptr<const aero::WakeModel> model_;           // for delta_cd() with CostSource::WakeModel
-  config::Scenario scenario_;                              // for delta_cd() with CostSource::WakeModel
+  std::shared_ptr<const aero::WakeModel> model_;          // for delta_cd() with CostSource::WakeModel
+  config::Scenario scenario_;                             // for delta_cd() with CostSource::WakeModel
 };
 
 }  // namespace upwash::study
