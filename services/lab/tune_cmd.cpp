@@ -13,6 +13,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <memory>
 #include <sstream>
 
 namespace upwash::lab {
@@ -223,71 +224,89 @@ std::string tuned_text(const study::TuningProblem& problem, const AlgorithmRepor
   return out.str();
 }
 
-int run(const Options& o) {
-  config::Scenario sc =
-      o.scenario_path.empty() ? config::paper_single_scenario() : config::load_scenario(o.scenario_path);
+/// What the study tunes, decided from the options before any work: the scenario, the starts, the
+/// cost model, the search box, and the problem on it (plus the full-wake-model problem that checks
+/// the result, unless --no-check). Refuses bad options with std::invalid_argument.
+struct StudySetup {
+  config::Scenario scenario;
+  std::vector<std::string> algorithms;
+  study::TuningFitnessSettings fitness;
+  study::CostSource source = study::CostSource::WakeModel;
+  study::TuningSpace space;
+  std::unique_ptr<study::TuningProblem> problem;
+  std::unique_ptr<study::TuningProblem> wake_problem;
+};
+
+StudySetup set_up(const Options& o) {
+  StudySetup u;
+  u.scenario = o.scenario_path.empty() ? config::paper_single_scenario() : config::load_scenario(o.scenario_path);
   if (o.repeats < 1) throw std::invalid_argument("--repeats must be >= 1");
   if (o.population < 2) throw std::invalid_argument("--population must be >= 2");
   if (o.iterations < 1) throw std::invalid_argument("--iterations must be >= 1");
-  std::vector<std::string> algorithms = o.compare ? kCompareOrder : std::vector<std::string>{o.algorithm};
-  for (const std::string& a : algorithms) (void)optim::parse_algorithm(a);  // refuse a bad name before any work
-  study::TuningFitnessSettings fitness;
+  u.algorithms = o.compare ? kCompareOrder : std::vector<std::string>{o.algorithm};
+  for (const std::string& a : u.algorithms) (void)optim::parse_algorithm(a);  // refuse a bad name before any work
   if (!o.starts.empty()) {
-    fitness.starts_b.clear();
-    for (const std::string& s : o.starts) fitness.starts_b.push_back(parse_start(s));
+    u.fitness.starts_b.clear();
+    for (const std::string& s : o.starts) u.fitness.starts_b.push_back(parse_start(s));
   }
-  const study::CostSource source = study::parse_cost_source(o.cost_model);
+  u.source = study::parse_cost_source(o.cost_model);
   if (!(o.q_decades > 0.0) || !(o.r_decades > 0.0))
     throw std::invalid_argument("--q-decades and --r-decades must be > 0");
-  study::TuningSpace space =
-      study::TuningSpace::centred_on(sc.followers.at(0).controller.params<esc::NewtonRaphsonParams>());
-  space.q_half_width_decades = 0.5 * o.q_decades;
-  space.r_half_width_decades = 0.5 * o.r_decades;
-  const study::TuningProblem problem(sc, source, space, fitness);
-  std::unique_ptr<study::TuningProblem> wake_problem;
-  if (!o.no_check && source != study::CostSource::WakeModel)
-    wake_problem = std::make_unique<study::TuningProblem>(sc, study::CostSource::WakeModel, space, fitness);
+  u.space = study::TuningSpace::centred_on(u.scenario.followers.at(0).controller.params<esc::NewtonRaphsonParams>());
+  u.space.q_half_width_decades = 0.5 * o.q_decades;
+  u.space.r_half_width_decades = 0.5 * o.r_decades;
+  u.problem = std::make_unique<study::TuningProblem>(u.scenario, u.source, u.space, u.fitness);
+  if (!o.no_check && u.source != study::CostSource::WakeModel)
+    u.wake_problem =
+        std::make_unique<study::TuningProblem>(u.scenario, study::CostSource::WakeModel, u.space, u.fitness);
+  return u;
+}
 
-  const CornerCheck corner{problem.evaluate(problem.space().decode(problem.space().bounds().lower))};
-  std::vector<AlgorithmReport> reports;
-  for (const std::string& name : algorithms) {
-    study::TuningRunSettings s;
-    s.algorithm = optim::parse_algorithm(name);
-    s.repeats = o.repeats;
-    s.seed = o.seed;
-    s.threads = o.threads;
-    s.population = o.population;
-    s.iterations = o.iterations;
-    s.record_population = !o.data_dir.empty();
-    Progress progress("tune " + name);
-    s.progress = [&](int done, int total) { progress.update(static_cast<double>(done) / total); };
-    AlgorithmReport r;
-    r.study = study::run_tuning(problem, s);
-    const optim::Point& x = r.study.best().result.best_x;
-    r.tuned = problem.space().decode(x);
-    r.best_run = problem.evaluate(r.tuned);
-    r.at_bounds = study::bound_contacts(problem.space().bounds(), x);
-    if (wake_problem) {
-      r.wake_check = wake_problem->evaluate(r.tuned);
-      r.have_wake_check = true;
-    }
-    if (o.sensitivity_step > 0.0) {
-      r.sensitivity = study::sensitivity(problem, x, o.sensitivity_step, o.threads);
-      r.have_sensitivity = true;
-    }
-    reports.push_back(std::move(r));
+/// One algorithm's repeats, its tuned point re-run, and the checks asked for.
+AlgorithmReport tune_with(const Options& o, const StudySetup& u, const std::string& name) {
+  const study::TuningProblem& problem = *u.problem;
+  const study::TuningProblem* wake_problem = u.wake_problem.get();
+  study::TuningRunSettings s;
+  s.algorithm = optim::parse_algorithm(name);
+  s.repeats = o.repeats;
+  s.seed = o.seed;
+  s.threads = o.threads;
+  s.population = o.population;
+  s.iterations = o.iterations;
+  s.record_population = !o.data_dir.empty();
+  Progress progress("tune " + name);
+  s.progress = [&](int done, int total) { progress.update(static_cast<double>(done) / total); };
+  AlgorithmReport r;
+  r.study = study::run_tuning(problem, s);
+  const optim::Point& x = r.study.best().result.best_x;
+  r.tuned = problem.space().decode(x);
+  r.best_run = problem.evaluate(r.tuned);
+  r.at_bounds = study::bound_contacts(problem.space().bounds(), x);
+  if (wake_problem) {
+    r.wake_check = wake_problem->evaluate(r.tuned);
+    r.have_wake_check = true;
   }
+  if (o.sensitivity_step > 0.0) {
+    r.sensitivity = study::sensitivity(problem, x, o.sensitivity_step, o.threads);
+    r.have_sensitivity = true;
+  }
+  return r;
+}
 
+/// The index of the report with the best fitness.
+std::size_t best_report(const std::vector<AlgorithmReport>& reports) {
   std::size_t overall = 0;
   for (std::size_t i = 1; i < reports.size(); ++i)
     if (optim::better_fitness(reports[i].study.best().result.best_f, reports[overall].study.best().result.best_f))
       overall = i;
+  return overall;
+}
 
-  nlohmann::json by_algorithm = nlohmann::json::object();
-  for (const AlgorithmReport& r : reports) by_algorithm[r.study.algorithm] = report_json(problem, r, corner);
-  // --compare: one key per algorithm (the documented format); one algorithm: its report itself.
-  const nlohmann::json out = o.compare ? by_algorithm : by_algorithm[reports.front().study.algorithm];
-
+/// --out (the tuned Q and R of the best report) and --data (CSV, tune.json, figures).
+void write_files(const Options& o, const StudySetup& u, const std::vector<AlgorithmReport>& reports,
+                 std::size_t overall, const nlohmann::json& by_algorithm) {
+  const study::TuningFitnessSettings& fitness = u.fitness;
+  const config::Scenario& sc = u.scenario;
   if (!o.out_file.empty()) {
     const AlgorithmReport& r = reports[overall];
     std::ostringstream comment;
@@ -316,11 +335,14 @@ int run(const Options& o) {
     }
     if (!o.no_plot) run_plot("plot_tuning.py", {"data", o.data_dir});
   }
+}
 
-  if (o.json) {
-    std::printf("%s\n", out.dump().c_str());
-    return 0;
-  }
+/// The human-readable tables: the setup, then per algorithm (--compare) or per repeat.
+void print_tables(const Options& o, const StudySetup& u, const std::vector<AlgorithmReport>& reports) {
+  const study::TuningFitnessSettings& fitness = u.fitness;
+  const study::TuningProblem& problem = *u.problem;
+  const study::TuningSpace& space = u.space;
+  const study::CostSource source = u.source;
   char line[512];
   std::string starts_text;
   for (const Eigen::Vector2d& s : fitness.starts_b) {
@@ -373,6 +395,25 @@ int run(const Options& o) {
                 s.best, s.median, s.p25, s.p75, s.worst, r.study.evaluations(), r.study.wall_s,
                 static_cast<double>(r.study.evaluations()) / r.study.wall_s);
   }
+}
+
+int run(const Options& o) {
+  const StudySetup u = set_up(o);
+  const study::TuningProblem& problem = *u.problem;
+  const CornerCheck corner{problem.evaluate(problem.space().decode(problem.space().bounds().lower))};
+  std::vector<AlgorithmReport> reports;
+  for (const std::string& name : u.algorithms) reports.push_back(tune_with(o, u, name));
+  const std::size_t overall = best_report(reports);
+
+  nlohmann::json by_algorithm = nlohmann::json::object();
+  for (const AlgorithmReport& r : reports) by_algorithm[r.study.algorithm] = report_json(problem, r, corner);
+  write_files(o, u, reports, overall, by_algorithm);
+  if (o.json) {
+    // --compare: one key per algorithm (the documented format); one algorithm: its report itself.
+    std::printf("%s\n", (o.compare ? by_algorithm : by_algorithm[reports.front().study.algorithm]).dump().c_str());
+    return 0;
+  }
+  print_tables(o, u, reports);
   std::printf("%s", tuned_text(problem, reports[overall], corner).c_str());
   if (!o.out_file.empty()) std::printf("written: %s\n", o.out_file.c_str());
   return 0;
