@@ -2,7 +2,8 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include <cmath>
+#include "upwash/params/numbers.hpp"
+
 #include <cstdio>
 #include <fstream>
 #include <sstream>
@@ -25,11 +26,14 @@ std::vector<double> read_positive_list(const YAML::Node& node, const std::string
   std::vector<double> out;
   for (std::size_t i = 0; i < node.size(); ++i) {
     const std::string where = key + "[" + std::to_string(i) + "]";
+    if (!node[i].IsScalar()) throw TunedFileError(source + ": " + where + ": expected a number");
     double v = 0.0;
-    if (!node[i].IsScalar() || !YAML::convert<double>::decode(node[i], v))
-      throw TunedFileError(source + ": " + where + ": expected a number");
-    if (!std::isfinite(v) || !(v > 0.0))
-      throw TunedFileError(source + ": " + where + ": must be finite and > 0, got '" + node[i].Scalar() + "'");
+    try {
+      v = params::parse_double(node[i].Scalar());
+    } catch (const std::invalid_argument& e) {
+      throw TunedFileError(source + ": " + where + ": " + e.what());
+    }
+    if (!(v > 0.0)) throw TunedFileError(source + ": " + where + ": must be > 0, got '" + node[i].Scalar() + "'");
     out.push_back(v);
   }
   return out;

@@ -27,6 +27,7 @@
 #include "timing.hpp"
 #include "upwash/config/scenario.hpp"
 #include "upwash/dds/participant.hpp"
+#include "upwash/service/names.hpp"
 
 namespace {
 
@@ -109,9 +110,10 @@ class Context {
     return domain;
   }
   /// build/services/FOLDER/NAME, or the path a flag gave.
-  [[nodiscard]] std::string service(const std::string& folder, const std::string& name) const {
+  /// The program `name` of the build (the programs are linked beside upwash-launch), or --wake's.
+  [[nodiscard]] std::string program(const std::string& name) const {
     if (name == "upwash-wake" && !options_.wake.empty()) return options_.wake;
-    return (fs::path(options_.bin_dir) / "services" / folder / name).string();
+    return (fs::path(options_.bin_dir) / "services" / "launch" / name).string();
   }
   /// A log file for one process of one measurement.
   [[nodiscard]] std::string log_path(const std::string& measurement, std::string process) const {
@@ -198,7 +200,7 @@ json measure_request_reply(Context& ctx, const RequestReplySetup& setup) {
     server.program = o.peer;
     server.args = {"echo", "--domain", d};
   } else {
-    server.program = ctx.service("wake_field", "upwash-wake");
+    server.program = ctx.program("upwash-wake");
     server.args = {"--scenario", setup.scenario_path, "--domain", d, "--shard", "0", "--shards", "1"};
   }
   require_executable(server.program);
@@ -350,23 +352,18 @@ json measure_lockstep(Context& ctx) {
                  {"ticks", sc.ticks()},
                  {"load_1m_before", load_average()[0]}};
 
+  // The processes as upwash-launch starts them (service::process_table), one wake shard.
   std::vector<ProcessOptions> plan;
-  const auto add = [&](std::string name, const std::string& folder, const std::string& exe,
-                       std::vector<std::string> extra) {
+  for (const service::ProcessSpec& spec : service::process_table(sc, 1)) {
     ProcessOptions p;
-    p.name = std::move(name);
-    p.program = ctx.service(folder, exe);
+    p.name = spec.name;
+    p.program = ctx.program(std::string(service::executable_name(spec.program)));
     p.args = {"--scenario", o.lockstep_scenario, "--domain", d};
-    p.args.insert(p.args.end(), extra.begin(), extra.end());
+    p.args.insert(p.args.end(), spec.arguments.begin(), spec.arguments.end());
+    if (spec.program == service::Program::recorder) p.args.insert(p.args.end(), {"--out", out.string()});
     require_executable(p.program);
     plan.push_back(std::move(p));
-  };
-  add("recorder", "recorder", "upwash-recorder", {"--out", out.string()});
-  add("wake/0", "wake_field", "upwash-wake", {"--shard", "0", "--shards", "1"});
-  for (const config::FollowerSpec& f : sc.followers) add("esc/" + f.id, "esc", "upwash-esc", {"--id", f.id});
-  add("uav/" + sc.leader.id, "uav", "upwash-uav", {"--id", sc.leader.id});
-  for (const config::FollowerSpec& f : sc.followers) add("uav/" + f.id, "uav", "upwash-uav", {"--id", f.id});
-  add("clock", "clock", "upwash-clock", {"--shards", "1"});
+  }
   plan.back().pipe_stdout = true;
 
   const std::int64_t start_ns = monotonic_now_ns();

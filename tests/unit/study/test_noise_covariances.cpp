@@ -97,8 +97,10 @@ TEST(TunedFile, BadFilesAreRefusedWithFileAndKey) {
             "t.yaml: gamma: unknown key (a tuned file holds q_diag and r_diag only)");
   EXPECT_EQ(error_of("q_diag: [1, 2, 3]\nr_diag: [1]\n"), "t.yaml: q_diag: expected a list of 4 numbers");
   EXPECT_EQ(error_of("q_diag: [1, 2, 3, 4]\n"), "t.yaml: r_diag: missing");
-  EXPECT_EQ(error_of("q_diag: [1, 2, -3, 4]\nr_diag: [1]\n"), "t.yaml: q_diag[2]: must be finite and > 0, got '-3'");
-  EXPECT_EQ(error_of("q_diag: [1, 2, 3, 4]\nr_diag: [1, oops]\n"), "t.yaml: r_diag[1]: expected a number");
+  EXPECT_EQ(error_of("q_diag: [1, 2, -3, 4]\nr_diag: [1]\n"), "t.yaml: q_diag[2]: must be > 0, got '-3'");
+  EXPECT_EQ(error_of("q_diag: [1, 2, 3, 4]\nr_diag: [1, oops]\n"), "t.yaml: r_diag[1]: expected a number, got 'oops'");
+  EXPECT_EQ(error_of("q_diag: [1, 2, 3, 4]\nr_diag: [1e-3x]\n"), "t.yaml: r_diag[0]: expected a number, got '1e-3x'");
+  EXPECT_EQ(error_of("q_diag: [1, 2, .inf, 4]\nr_diag: [1]\n"), "t.yaml: q_diag[2]: must be finite, got '.inf'");
   EXPECT_EQ(error_of("- 1\n- 2\n"), "t.yaml: (top level): expected a mapping with q_diag and r_diag");
   EXPECT_THROW((void)study::load_tuned_file(temp_path("does_not_exist.yaml")), study::TunedFileError);
 }
