@@ -44,8 +44,9 @@ bool is_short_revision(std::string_view r) {
 TEST(ProgramVersion, FactsAreThoseCMakeConfigured) {
   EXPECT_EQ(build_info().project_version, UPWASH_EXPECTED_VERSION);
   EXPECT_EQ(build_info().dds_vendor, UPWASH_EXPECTED_VENDOR);
-  if (build_info().dds_vendor != "none")
+  if (build_info().dds_vendor != "none") {
     EXPECT_TRUE(is_dotted_version(build_info().dds_version)) << build_info().dds_version;
+  }
   const std::string rev(build_info().git_revision);
   EXPECT_TRUE(rev == "unknown" || is_short_revision(rev)) << rev;
 }
