@@ -67,7 +67,7 @@ struct RunOut {
 };
 
 RunOut run_one(config::Scenario sc, const Eigen::Vector2d& start_b, const std::string& controller) {
-  const double b = sc.leader.aircraft.span_m;
+  const double b = sc.span_m();
   sc.followers.resize(1);
   config::FollowerSpec& f = sc.followers[0];
   f.start_m = Eigen::Vector3d(f.start_m.x(), start_b.x() * b, start_b.y() * b);
@@ -96,7 +96,7 @@ int run(const Options& o) {
   config::Scenario sc =
       o.scenario_path.empty() ? config::paper_single_scenario() : config::load_scenario(o.scenario_path);
   apply_tuned_file(sc, o.tuned_path);
-  const double b = sc.leader.aircraft.span_m;
+  const double b = sc.span_m();
   const auto& starts = config::paper_starts_b();
   std::vector<std::future<RunOut>> jobs;
   for (const Eigen::Vector2d& s : starts)

@@ -39,7 +39,7 @@ nlohmann::json percentiles_json(const study::Percentiles& p) {
 
 nlohmann::json summary_json(const config::Scenario& sc, const Options& o, const study::MonteCarloResult& r) {
   const study::MonteCarloSummary& s = r.summary;
-  const double b = sc.leader.aircraft.span_m;
+  const double b = sc.span_m();
   nlohmann::json followers = nlohmann::json::array();
   for (std::size_t i = 0; i < sc.followers.size(); ++i)
     followers.push_back({{"id", sc.followers[i].id},
@@ -100,7 +100,7 @@ int run(const Options& o) {
   s.region = {o.y_range_b[0], o.y_range_b[1], o.z_range_b[0], o.z_range_b[1]};
   s.source = study::parse_cost_source(o.cost_model);
   s.path_every_ticks = o.out_dir.empty() ? 0 : kPathEveryTicks;
-  const double b = sc.leader.aircraft.span_m;
+  const double b = sc.span_m();
   // Every start the region can draw must be a legal start: inside each follower's envelope box.
   for (const config::FollowerSpec& f : sc.followers) {
     const esc::SafetyEnvelope env(f.envelope, sc.dt_s);

@@ -42,7 +42,7 @@ int run(const Options& o) {
 
 void add_sim_command(CLI::App& app, int& exit_code) {
   auto o = std::make_shared<Options>();
-  CLI::App* cmd = app.add_subcommand("sim", "In-process closed-loop run of a scenario (one leader, any followers)");
+  CLI::App* cmd = app.add_subcommand("sim", "In-process closed-loop run of a scenario (any leaders and followers)");
   cmd->add_option("--scenario", o->scenario_path, "scenario YAML (deploy/scenarios/*.yaml)")->required();
   cmd->add_option("--out", o->out_dir,
                   "run folder: scenario.yaml, poses.csv, drag_samples.csv, esc_*.csv, summary.json")

@@ -55,7 +55,7 @@ class RecorderNode {
         tally_(sc_, {}),
         rt_(ctx, std::string(service::kRecorderName)),
         infos_(rt_.participant()),
-        poses_(rt_.participant()),
+        poses_(rt_.participant(), dds::EndpointOptions{std::string(service::kAllAircraftPartitions)}),
         samples_(rt_.participant(), dds::EndpointOptions{std::string(service::kAllFollowerPartitions)}),
         commands_(rt_.participant(), dds::EndpointOptions{std::string(service::kAllFollowerPartitions)}),
         states_(rt_.participant()),
@@ -242,9 +242,12 @@ class RecorderNode {
   void emit_tick(std::uint64_t k) {
     const double t = static_cast<double>(k) * sc_.dt_s;  // as run_scenario computes it
     const std::size_t at = (k % ring_) * index_.size();
+    std::size_t poses_held = 0;
     for (std::size_t m = 0; m < index_.size(); ++m) {
       if (!pose_held_[at + m]) continue;
+      ++poses_held;
       const dds::Pose& p = pose_slots_[at + m];
+      tick_poses_[m] = {{p.x_m, p.y_m, p.z_m}, p.yaw_rad};
       sim::PoseRecord& r = pose_records_[m];
       r.tick = k;
       r.t_s = t;
@@ -253,6 +256,7 @@ class RecorderNode {
       writer_.on_pose(r);
       pose_held_[at + m] = false;
     }
+    if (poses_held == index_.size()) tally_.add_poses(k, tick_poses_);  // the closest approach, the final formation
     for (std::size_t i = 0; i < index_.followers(); ++i) {
       FollowerTick& ft = follower_slots_[(k % ring_) * index_.followers() + i];
       if (ft.has_sample) {
@@ -322,6 +326,7 @@ class RecorderNode {
   service::AircraftIndex index_;
   sim::RunFolderWriter& writer_;
   sim::RunTally tally_;
+  std::vector<aero::AircraftPose> tick_poses_ = std::vector<aero::AircraftPose>(sc_.members());
   service::ServiceRuntime rt_;
   dds::Reader<dds::AircraftInfo> infos_;
   dds::Reader<dds::Pose> poses_;

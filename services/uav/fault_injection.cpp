@@ -18,7 +18,7 @@ constexpr const char* kGarbageId = "garbage-not-in-scenario";
 std::string other_follower(const config::Scenario& sc, const std::string& own_id) {
   for (const config::FollowerSpec& f : sc.followers)
     if (f.id != own_id) return f.id;
-  return sc.leader.id;
+  return sc.leaders.front().id;
 }
 
 }  // namespace

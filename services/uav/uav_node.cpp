@@ -1,7 +1,9 @@
 #include "uav_node.hpp"
 
+#include <array>
 #include <chrono>
 #include <memory>
+#include <utility>
 
 #include "upwash/dds/dds.hpp"
 #include "upwash/params/numbers.hpp"
@@ -32,11 +34,6 @@ dds::AircraftInfo aircraft_info(const std::string& id, dds::AircraftRole role, c
   info.leader_id = leader_id;
   service::to_message(a, info);
   return info;
-}
-
-/// The leader's velocity at t_s by a one-tick difference of its path (a Pose carries a velocity).
-Eigen::Vector3d path_velocity_mps(const flight::LeaderPath& path, double t_s, double dt_s) {
-  return (path.pose_at(t_s + dt_s).position_m - path.pose_at(t_s).position_m) / dt_s;
 }
 
 /// The clock's Tick samples as one aircraft takes them: which ticks may be computed.
@@ -83,26 +80,29 @@ class AircraftLink {
                const Fault& fault)
       : rt_(ctx, service::uav_name(id)),
         info_(rt_.participant()),
-        poses_(rt_.participant()),
+        poses_(rt_.participant(), dds::EndpointOptions{service::aircraft_partition(id)}),
         ticks_(rt_),
         faults_(rt_.participant(), ctx.scenario, id, fault, rt_.who()) {
     info_.write(info);  // transient-local: late joiners get it too
     pose_.id = id;
-    // Who reads our poses: the recorder, and the wake-field service when there is a follower.
-    rt_.require_matched(poses_, ctx.scenario.followers.empty() ? 1 : 2);
+    // Who reads our poses: the recorder, the wake-field service when there is a follower, and
+    // every follower that flies behind us.
+    const config::Scenario& sc = ctx.scenario;
+    int readers = sc.followers.empty() ? 1 : 2;
+    for (const config::FollowerSpec& f : sc.followers) readers += f.follows == id ? 1 : 0;
+    rt_.require_matched(poses_, readers);
   }
 
   [[nodiscard]] service::ServiceRuntime& runtime() noexcept { return rt_; }
   [[nodiscard]] TickIntake& ticks() noexcept { return ticks_; }
   [[nodiscard]] const TickIntake& ticks() const noexcept { return ticks_; }
 
-  /// Injects the faults due at `tick`, then publishes the aircraft's pose at it.
-  void publish_pose(std::uint64_t tick, double t_s, const aero::AircraftPose& pose,
-                    const Eigen::Vector3d& velocity_mps) {
+  /// Injects the faults due at `tick`, then publishes the aircraft's state at it.
+  void publish_pose(std::uint64_t tick, double t_s, const flight::AircraftState& state) {
     faults_.before_pose(tick, t_s);
     pose_.tick = tick;
     pose_.t_s = t_s;
-    service::to_message(pose, velocity_mps, pose_);
+    service::to_message(state.pose, state.velocity_mps, pose_);
     poses_.write(pose_);
   }
 
@@ -115,14 +115,13 @@ class AircraftLink {
   dds::Pose pose_;
 };
 
-/// The leader: flies its path, one Pose per released tick.
+/// A leader: flies its path, one Pose per released tick.
 class LeaderNode {
  public:
-  LeaderNode(const service::ServiceContext& ctx, const Fault& fault)
+  LeaderNode(const service::ServiceContext& ctx, const config::LeaderSpec& leader, const Fault& fault)
       : sc_(ctx.scenario),
-        path_(sim::make_leader_path(sc_.leader)),
-        link_(ctx, sc_.leader.id, aircraft_info(sc_.leader.id, dds::AircraftRole::leader, "", sc_.leader.aircraft),
-              fault) {}
+        path_(sim::make_leader_path(leader)),
+        link_(ctx, leader.id, aircraft_info(leader.id, dds::AircraftRole::leader, "", leader.aircraft), fault) {}
 
   /// Publishes Pose(k) for every released tick k until the run stops; returns the exit code.
   int run() {
@@ -132,7 +131,7 @@ class LeaderNode {
       link_.ticks().take();
       for (; next_ < link_.ticks().released(); ++next_) {
         const double t = static_cast<double>(next_) * sc_.dt_s;  // as run_scenario computes it
-        link_.publish_pose(next_, t, path_->pose_at(t), path_velocity_mps(*path_, t, sc_.dt_s));
+        link_.publish_pose(next_, t, flight::path_state(*path_, next_, sc_.dt_s));
       }
       rt.progress().set(next_);  // not in the clock's barrier: carried by the repeats only
       return true;
@@ -147,6 +146,58 @@ class LeaderNode {
   std::uint64_t next_ = 0;
 };
 
+/// The Pose of the aircraft a follower flies behind, tick by tick: it flies to tick k relative to
+/// that aircraft's Pose(k - 1) (docs/PROTOCOL.md step 3), as run_scenario does.
+class FollowedIntake {
+ public:
+  FollowedIntake(service::ServiceRuntime& rt, const config::Scenario& sc, std::size_t follower,
+                 const flight::AircraftState& start)
+      : rt_(rt),
+        id_(sc.followers[follower].follows),
+        ticks_(sc.ticks()),
+        reader_(rt.participant(), dds::EndpointOptions{service::aircraft_partition(id_)}) {
+    ring_[0] = start_ = {0, start};  // tick 0 is known from the scenario
+    rt.step_on(reader_);
+    rt.require_matched(reader_, 1);
+  }
+
+  /// Takes what arrived.
+  void take() {
+    reader_.take_each([this](const dds::Pose& p) {
+      const auto detail = [&] { return p.id + " " + tick_text(p.tick); };
+      if (p.id != id_) return rt_.invalid().drop(Invalid::mismatch, dds::Topic::Pose, detail);
+      if (!service::finite(p)) return rt_.invalid().drop(Invalid::non_finite, dds::Topic::Pose, detail);
+      if (p.tick >= ticks_) return rt_.invalid().drop(Invalid::future_tick, dds::Topic::Pose, detail);
+      Slot& s = ring_[p.tick % kRing];
+      if (s.tick != kNone && p.tick <= s.tick) return;  // a repeat or one overtaken (wall clock)
+      s = {p.tick, {{{p.x_m, p.y_m, p.z_m}, p.yaw_rad}, {p.vx_mps, p.vy_mps, p.vz_mps}}};
+    });
+  }
+  /// Whether Pose(tick) is held.
+  [[nodiscard]] bool has(std::uint64_t tick) const noexcept { return ring_[tick % kRing].tick == tick; }
+  /// The newest Pose held up to `tick` (at worst the start) and its tick.
+  [[nodiscard]] std::pair<std::uint64_t, flight::AircraftState> newest_up_to(std::uint64_t tick) const {
+    const Slot* best = &start_;
+    for (const Slot& s : ring_)
+      if (s.tick != kNone && s.tick <= tick && s.tick > best->tick) best = &s;
+    return {best->tick, best->state};
+  }
+
+ private:
+  static constexpr std::uint64_t kNone = ~std::uint64_t{0};
+  static constexpr std::size_t kRing = dds::kPerTickHistoryDepth;
+  struct Slot {
+    std::uint64_t tick = kNone;
+    flight::AircraftState state;
+  };
+  service::ServiceRuntime& rt_;
+  std::string id_;
+  std::uint64_t ticks_;
+  dds::Reader<dds::Pose> reader_;
+  std::array<Slot, kRing> ring_{};
+  Slot start_;
+};
+
 /// A follower: steps with its ESC's command, asks the wake field for its drag, measures it.
 class FollowerNode {
  public:
@@ -156,10 +207,11 @@ class FollowerNode {
         follower_(static_cast<int>(follower)),
         index_(sc_),
         wall_(sc_.clock == config::ClockMode::Wall),
-        path_(sim::make_leader_path(sc_.leader)),
-        aircraft_(sim::make_follower(sc_, spec_, *path_)),
-        link_(ctx, spec_.id, aircraft_info(spec_.id, dds::AircraftRole::follower, sc_.leader.id, spec_.aircraft),
+        start_(sim::initial_states(sc_)),
+        aircraft_(sim::make_follower(sc_, follower, start_)),
+        link_(ctx, spec_.id, aircraft_info(spec_.id, dds::AircraftRole::follower, spec_.follows, spec_.aircraft),
               fault),
+        followed_(link_.runtime(), sc_, follower, start_[sc_.followed_member(follower)]),
         requests_(link_.runtime().participant()),
         samples_(link_.runtime().participant(), dds::EndpointOptions{service::follower_partition(spec_.id)}),
         commands_(link_.runtime().participant(), dds::EndpointOptions{service::follower_partition(spec_.id)}),
@@ -189,6 +241,7 @@ class FollowerNode {
   /// Takes what arrived and computes every tick it can.
   bool step() {
     link_.ticks().take();
+    followed_.take();
     take_commands();
     take_replies();
     const auto now = SteadyClock::now();
@@ -207,7 +260,8 @@ class FollowerNode {
 
   bool can_begin(std::uint64_t k) const {
     if (k >= link_.ticks().released()) return false;
-    return k == 0 || wall_ || command_for_next_;  // lockstep: EscCommand(k) is needed for k >= 1
+    // Lockstep: EscCommand(k) and the followed aircraft's Pose(k - 1) are needed for k >= 1.
+    return k == 0 || wall_ || (command_for_next_ && followed_.has(k - 1));
   }
 
   void take_commands() {
@@ -298,20 +352,19 @@ class FollowerNode {
         now + std::chrono::duration_cast<SteadyClock::duration>(std::chrono::duration<double>(sc_.dt_s / 2));
   }
 
-  /// Steps the aircraft to tick k with the command it holds and publishes Pose(k); returns the pose.
+  /// Steps the aircraft to tick k with the command it holds, relative to the newest Pose of the
+  /// aircraft ahead (lockstep: Pose(k - 1)), and publishes Pose(k); returns the pose.
   aero::AircraftPose fly_to(std::uint64_t k) {
     const double dt = sc_.dt_s;
-    // The same expressions as run_scenario: the step to tick k ends at t_{k-1} + dt.
-    if (k >= 1) aircraft_->step(latest_command_m_, static_cast<double>(k - 1) * dt + dt, dt);
+    if (k >= 1) {  // the same expressions as run_scenario
+      const auto [tick, ahead] = followed_.newest_up_to(k - 1);
+      aircraft_->step(latest_command_m_, flight::predict_pose(ahead, tick, k, dt), ahead.velocity_mps, dt);
+    }
     command_for_next_ = false;
-    const double t = static_cast<double>(k) * dt;
-    const aero::AircraftPose pose = aircraft_->pose();
-    const Eigen::Vector3d velocity =
-        k == 0 ? path_velocity_mps(*path_, t, dt) : Eigen::Vector3d((pose.position_m - last_position_m_) / dt);
-    last_position_m_ = pose.position_m;
-    link_.publish_pose(k, t, pose, velocity);
-    relative_m_ = aircraft_->relative_position(t);
-    return pose;
+    const flight::AircraftState state = aircraft_->state();
+    link_.publish_pose(k, static_cast<double>(k) * dt, state);
+    relative_m_ = aircraft_->relative_position();
+    return state.pose;
   }
 
   void finish_tick(const dds::DragReply& reply) {
@@ -330,9 +383,10 @@ class FollowerNode {
   int follower_;
   service::AircraftIndex index_;
   bool wall_;
-  std::unique_ptr<flight::LeaderPath> path_;
+  std::vector<flight::AircraftState> start_;  ///< every aircraft's state at tick 0
   std::unique_ptr<flight::Follower> aircraft_;
   AircraftLink link_;
+  FollowedIntake followed_;
   dds::Writer<dds::DragRequest> requests_;
   dds::Writer<dds::DragSample> samples_;
   dds::Reader<dds::EscCommand> commands_;
@@ -348,7 +402,6 @@ class FollowerNode {
   dds::DragRequest request_;  ///< the outstanding request (resent as is)
   dds::DragSample sample_;
   Eigen::Vector3d relative_m_ = Eigen::Vector3d::Zero();
-  Eigen::Vector3d last_position_m_ = Eigen::Vector3d::Zero();
   SteadyClock::time_point resend_at_{};
   SteadyClock::time_point reply_deadline_{};
   std::uint64_t late_ticks_ = 0;
@@ -380,8 +433,9 @@ int run_uav(const service::ServiceContext& ctx, const std::string& id, const Fau
   const service::AircraftIndex index(ctx.scenario);
   const int member = index.find(id);
   if (member < 0) throw service::UsageError("--id " + id + ": no such aircraft in " + ctx.scenario_path);
-  if (member == 0) return LeaderNode(ctx, fault).run();
-  return FollowerNode(ctx, static_cast<std::size_t>(member - 1), fault).run();
+  if (member < static_cast<int>(index.leaders()))
+    return LeaderNode(ctx, ctx.scenario.leaders[static_cast<std::size_t>(member)], fault).run();
+  return FollowerNode(ctx, static_cast<std::size_t>(member) - index.leaders(), fault).run();
 }
 
 }  // namespace upwash::uav

@@ -42,16 +42,15 @@ class WakeNode {
         served_of_follower_(sc_.followers.size(), -1),
         ring_(kPoseRing * index_.size()),
         newest_(index_.size()) {
-    // Members in run_scenario's order, [leader, followers...]: formation_coefficients sums the
+    // Members in run_scenario's order, [leaders..., followers...]: formation_coefficients sums the
     // wakes in this order, so the same order gives the same bits.
-    members_.push_back({sc_.leader.aircraft, {}});
-    for (const config::FollowerSpec& f : sc_.followers) members_.push_back({f.aircraft, {}});
+    for (std::size_t m = 0; m < sc_.members(); ++m) members_.push_back({sc_.member_aircraft(m), {}});
 
     served_.reserve(sc_.followers.size());
     for (std::size_t j = 0; j < sc_.followers.size(); ++j) {
       if (service::shard_of(j, shards) != shard) continue;
       served_of_follower_[j] = static_cast<int>(served_.size());
-      served_.emplace_back(rt_.participant(), sc_.followers[j].id, j + 1);
+      served_.emplace_back(rt_.participant(), sc_.followers[j].id, sc_.follower_member(j));
       served_.back().reply.shard = shard;
       rt_.require_matched(served_.back().writer, 2);  // the follower and the recorder
     }
@@ -60,7 +59,7 @@ class WakeNode {
       std::fprintf(stderr, "%s: no follower is served by shard %d of %d; idle\n", rt_.who().c_str(), shard, shards);
       return;
     }
-    poses_.emplace(rt_.participant());
+    poses_.emplace(rt_.participant(), dds::EndpointOptions{std::string(service::kAllAircraftPartitions)});
     requests_.emplace(rt_.participant());
     rt_.step_on(*poses_);
     rt_.step_on(*requests_);
@@ -124,7 +123,7 @@ class WakeNode {
       if (m < 0) return rt_.invalid().drop(Invalid::unknown_id, dds::Topic::AircraftInfo, detail);
       dds::AircraftInfo ours = a;  // what it would say with the scenario's parameters
       service::to_message(members_[static_cast<std::size_t>(m)].params, ours);
-      const bool same = a == ours && (a.role == dds::AircraftRole::leader) == (m == 0);
+      const bool same = a == ours && (a.role == dds::AircraftRole::leader) == (m < static_cast<int>(index_.leaders()));
       // We compute with the scenario's parameters; an aircraft describing itself otherwise runs
       // another scenario file, which would make the answers wrong for it.
       if (!same) rt_.invalid().drop(Invalid::mismatch, dds::Topic::AircraftInfo, detail);

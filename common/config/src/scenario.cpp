@@ -3,6 +3,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <climits>
+#include <cstdio>
 #include <cmath>
 #include <fstream>
 #include <set>
@@ -64,6 +65,8 @@ class Section : public params::Source {
     return std::make_unique<Section>(get(key), source_, key_path(key));
   }
   Section child(const std::string& key) { return Section(get(key), source_, key_path(key)); }
+  /// A section of the same file for `node`, found at `key_path` (a list item).
+  Section item(const YAML::Node& node, const std::string& key_path) const { return Section(node, source_, key_path); }
 
   /// Refuse keys that were never read: a typo must not be silently ignored.
   void finish() const override {
@@ -121,6 +124,8 @@ const params::Table<LeaderSpec>& leader_table() {
       R::section("aircraft", &LeaderSpec::aircraft, aero::aircraft_table(), "the leader's aircraft"),
       R::word("path", &LeaderSpec::path, kPathWords, "straight and level, or a lateral meander"),
       R::number("altitude_m", &LeaderSpec::altitude_m, "m", Bound::Any, "flight altitude"),
+      R::length("lateral", &LeaderSpec::lateral_m, "world y of its path (formations abreast)"),
+      R::length("along", &LeaderSpec::along_m, "world x at t = 0 (a formation ahead of another)"),
       R::length("meander_amplitude", &LeaderSpec::meander_amplitude_m, "lateral amplitude of the meander"),
       R::number("meander_period_s", &LeaderSpec::meander_period_s, "s", Bound::Positive, "period of the meander"),
   });
@@ -133,8 +138,9 @@ const params::Table<FollowerSpec>& follower_table() {
   static const params::Table<FollowerSpec> table({
       R::text("id", &FollowerSpec::id, "the follower's id (default follower1, follower2, ...)", id_reason),
       R::section("aircraft", &FollowerSpec::aircraft, aero::aircraft_table(), "the follower's aircraft"),
+      R::text("follows", &FollowerSpec::follows, "the aircraft it flies behind: a leader or a follower (default: the first leader)", id_reason),
       R::vector("start", &FollowerSpec::start_m, Entries::Lengths, "m or b",
-                "required: start offset [x, y, z] in the leader's body frame, x < 0"),
+                "required: start offset [x, y, z] in the followed aircraft's body frame, x < 0"),
       R::word("autopilot", &FollowerSpec::autopilot, kAutopilotWords, "how the aircraft follows its commands"),
       R::section("second_order", &FollowerSpec::second_order, second_order_table(), "the second-order autopilot"),
       R::number("noise_std", &FollowerSpec::noise_std, "-", Bound::NonNegative,
@@ -143,17 +149,16 @@ const params::Table<FollowerSpec>& follower_table() {
   return table;
 }
 
-FollowerSpec read_follower(Section s, const LeaderSpec& leader, const std::string& default_id) {
+FollowerSpec read_follower(Section s, const Scenario& sc, const std::string& default_id) {
   FollowerSpec f;
   f.id = default_id;
-  const params::Context spans{&leader.aircraft.span_m};
+  f.follows = sc.leaders.front().id;
+  const double span_m = sc.span_m();
+  const params::Context spans{&span_m};
   const bool has_start = s.has("start");
   follower_table().read(f, s, spans);
-  if (const std::optional<params::Value> follows = s.take("follows");
-      follows && !(follows->shape == params::Value::Shape::Scalar && follows->scalar == leader.id))
-    s.fail("follows", "only the leader '" + leader.id + "' can be followed (chains fly as offsets from it)");
-  if (!has_start) s.fail("start", "required: [x, y, z] in the leader's body frame, e.g. [-3b, 2.4b, 0.6b]");
-  if (!(f.start_m.x() < 0.0)) s.fail("start", "x must be behind the leader (< 0)");
+  if (!has_start) s.fail("start", "required: [x, y, z] in the followed aircraft's body frame, e.g. [-3b, 2.4b, 0.6b]");
+  if (!(f.start_m.x() < 0.0)) s.fail("start", "x must be behind the aircraft it follows (< 0)");
   if (const std::optional<params::Value> word = s.take("controller")) {
     try {
       f.controller.choose(word->shape == params::Value::Shape::Scalar ? word->scalar : "");
@@ -167,7 +172,7 @@ FollowerSpec read_follower(Section s, const LeaderSpec& leader, const std::strin
     type.read(f.controller.params_at(i), *section, spans);
     section->finish();
   }
-  f.envelope = default_envelope(f.start_m, leader.aircraft.span_m);
+  f.envelope = default_envelope(f.start_m, span_m);
   Section envelope = s.child("envelope");
   esc::envelope_table().read(f.envelope, envelope, spans);
   if (!(f.envelope.y_min_m < f.envelope.y_max_m)) envelope.fail("y_min", "must be below y_max");
@@ -175,12 +180,128 @@ FollowerSpec read_follower(Section s, const LeaderSpec& leader, const std::strin
   envelope.finish();
   const esc::SafetyEnvelope box(f.envelope, 1.0);
   if (f.start_m.norm() < f.envelope.min_separation_m)
-    s.fail("start",
-           "inside the minimum separation of " + std::to_string(f.envelope.min_separation_m) + " m from the leader");
+    s.fail("start", "inside the minimum separation of " + std::to_string(f.envelope.min_separation_m) + " m from '" +
+                        f.follows + "', which it follows");
   if (!box.contains(Eigen::Vector2d(f.start_m.y(), f.start_m.z())))
     s.fail("start", "outside the follower's envelope box");
   s.finish();
   return f;
+}
+
+/// The followed aircraft of every follower exists and no chain closes on itself.
+void check_follows(const Scenario& sc, const Section& top) {
+  for (std::size_t i = 0; i < sc.followers.size(); ++i) {
+    const std::string key = "followers[" + std::to_string(i) + "].follows";
+    const int m = sc.find_member(sc.followers[i].follows);
+    if (m < 0) top.fail_at(key, "unknown aircraft '" + sc.followers[i].follows + "'");
+    if (m == static_cast<int>(sc.follower_member(i))) top.fail_at(key, "a follower cannot follow itself");
+  }
+  for (std::size_t i = 0; i < sc.followers.size(); ++i) {
+    std::size_t m = sc.follower_member(i);
+    std::string chain = sc.member_id(m);
+    std::vector<bool> seen(sc.members(), false);
+    seen[m] = true;
+    while (m >= sc.leaders.size()) {
+      m = sc.followed_member(m - sc.leaders.size());
+      chain += " follows " + sc.member_id(m);
+      if (seen[m])
+        top.fail_at("followers[" + std::to_string(i) + "].follows",
+                    "a cycle: " + chain + " (every chain must end at a leader)");
+      seen[m] = true;
+    }
+  }
+}
+
+/// A distance for a message: "5.486 m".
+std::string metres(double d_m) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.3f m", d_m);
+  return text;
+}
+
+/// Euclidean distance between two boxes (0 when they overlap).
+double box_distance(const ReachBox& a, const ReachBox& b) {
+  const Eigen::Vector3d gap = (a.lo_m - b.hi_m).cwiseMax(b.lo_m - a.hi_m).cwiseMax(0.0);
+  return gap.norm();
+}
+
+/// Every pair of aircraft keeps the larger of their minimum separations, at the start and wherever
+/// their envelopes let them go (the envelopes know the other aircraft).
+void check_separation(const Scenario& sc, const Section& top) {
+  const std::vector<ReachBox> reach = reach_boxes(sc);
+  std::vector<Eigen::Vector3d> start(sc.members());
+  for (std::size_t m = 0; m < sc.leaders.size(); ++m) {
+    const LeaderSpec& l = sc.leaders[m];
+    start[m] = Eigen::Vector3d(l.along_m, l.lateral_m, l.altitude_m);
+  }
+  for (std::size_t i = 0; i < sc.followers.size(); ++i) {  // chains resolve in any order: walk to the leader
+    Eigen::Vector3d p = Eigen::Vector3d::Zero();
+    std::size_t m = sc.follower_member(i);
+    while (m >= sc.leaders.size()) {
+      p += sc.followers[m - sc.leaders.size()].start_m;
+      m = sc.followed_member(m - sc.leaders.size());
+    }
+    start[sc.follower_member(i)] = start[m] + p;
+  }
+  // A leader has no envelope: leaders keep the default minimum separation between them.
+  const double leader_separation_m = default_envelope(Eigen::Vector3d::Zero(), sc.span_m()).min_separation_m;
+  auto separation = [&](std::size_t m) {
+    return m < sc.leaders.size() ? leader_separation_m : sc.followers[m - sc.leaders.size()].envelope.min_separation_m;
+  };
+  // The key that placed member m (b > a, so when b is a leader both are).
+  auto key = [&](std::size_t m, bool at_start) {
+    if (m < sc.leaders.size()) return "leaders[" + std::to_string(m) + "]." + (at_start ? "lateral" : "meander_amplitude");
+    return "followers[" + std::to_string(m - sc.leaders.size()) + "]." + (at_start ? "start" : "envelope");
+  };
+  for (std::size_t a = 0; a < sc.members(); ++a)
+    for (std::size_t b = a + 1; b < sc.members(); ++b) {
+      const double need = std::max(separation(a), separation(b));
+      const double at_start = (start[a] - start[b]).norm();
+      if (at_start < need)
+        top.fail_at(key(b, true), "starts " + metres(at_start) + " from '" + sc.member_id(a) +
+                                           "', inside the minimum separation of " + metres(need));
+      const double reach_gap = box_distance(reach[a], reach[b]);
+      if (reach_gap < need)
+        top.fail_at(key(b, false),
+                    "its envelope lets it come within " + metres(reach_gap) + " of '" + sc.member_id(a) +
+                        "' (minimum separation " + metres(need) + "): narrow the envelopes so they keep apart");
+    }
+}
+
+/// A follower behind another follower must not dither at the same frequencies: its ESC would take
+/// the dither of the aircraft ahead, felt through the wake, for the response to its own.
+void check_dither(const Scenario& sc, const Section& top) {
+  for (std::size_t i = 0; i < sc.followers.size(); ++i) {
+    const std::size_t m = sc.followed_member(i);
+    if (m < sc.leaders.size()) continue;
+    const FollowerSpec& ahead = sc.followers[m - sc.leaders.size()];
+    const std::optional<esc::Dither> mine = sc.followers[i].controller.dither(), theirs = ahead.controller.dither();
+    if (mine && theirs && (mine->omega_y_rps == theirs->omega_y_rps || mine->omega_z_rps == theirs->omega_z_rps))
+      top.fail_at("followers[" + std::to_string(i) + "]." + sc.followers[i].controller.chosen() + ".dither",
+                  "the same dither frequency as '" + ahead.id +
+                      "', which it follows: give it its own (omega_y_rps, omega_z_rps), e.g. 1.23 times theirs");
+  }
+}
+
+/// `leaders:` (a list) or, the one-leader short form, `leader:` (a mapping).
+void read_leaders(Scenario& sc, Section& top) {
+  if (top.has("leader") && top.has("leaders")) top.fail("leader", "give either `leader:` (one) or `leaders:` (a list)");
+  auto read_one = [&](const YAML::Node& node, const std::string& path) {
+    LeaderSpec l;
+    Section s = top.item(node, path);
+    leader_table().read(l, s, params::Context{&l.aircraft.span_m});
+    s.finish();
+    for (const LeaderSpec& other : sc.leaders)
+      if (other.id == l.id) s.fail("id", "duplicate id '" + l.id + "'");
+    sc.leaders.push_back(std::move(l));
+  };
+  if (!top.has("leaders")) {
+    read_one(top.get("leader"), "leader");
+    return;
+  }
+  const YAML::Node list = top.get("leaders");
+  if (!list.IsSequence() || list.size() == 0) top.fail("leaders", "expected a list of at least one leader");
+  for (std::size_t i = 0; i < list.size(); ++i) read_one(list[i], "leaders[" + std::to_string(i) + "]");
 }
 
 /// "  key: value" lines of `table`'s rows (sections inline), each followed by "  # help" when asked.
@@ -196,12 +317,56 @@ std::string block(const params::Table<T>& table, const T& t, const std::string& 
 
 std::uint64_t Scenario::ticks() const { return static_cast<std::uint64_t>(std::llround(duration_s / dt_s)); }
 
+const std::string& Scenario::member_id(std::size_t m) const {
+  return m < leaders.size() ? leaders[m].id : followers.at(m - leaders.size()).id;
+}
+
+const aero::AircraftParams& Scenario::member_aircraft(std::size_t m) const {
+  return m < leaders.size() ? leaders[m].aircraft : followers.at(m - leaders.size()).aircraft;
+}
+
+int Scenario::find_member(std::string_view id) const noexcept {
+  // A formation has a handful of aircraft: a linear scan beats hashing the id.
+  for (std::size_t m = 0; m < members(); ++m)
+    if (member_id(m) == id) return static_cast<int>(m);
+  return -1;
+}
+
+std::size_t Scenario::followed_member(std::size_t follower) const {
+  const int m = find_member(followers.at(follower).follows);
+  if (m < 0) throw std::logic_error("followed_member: " + followers[follower].follows + " is not in the scenario");
+  return static_cast<std::size_t>(m);
+}
+
+std::vector<ReachBox> reach_boxes(const Scenario& sc) {
+  std::vector<ReachBox> boxes(sc.members());
+  std::vector<bool> done(sc.members(), false);
+  for (std::size_t m = 0; m < sc.leaders.size(); ++m) {
+    const LeaderSpec& l = sc.leaders[m];
+    const double swing = l.path == PathKind::Meander ? std::abs(l.meander_amplitude_m) : 0.0;
+    boxes[m] = {Eigen::Vector3d(l.along_m, l.lateral_m - swing, l.altitude_m),
+                Eigen::Vector3d(l.along_m, l.lateral_m + swing, l.altitude_m)};
+    done[m] = true;
+  }
+  // Followers after the aircraft they follow: at most one pass per chain link (chains are acyclic).
+  for (std::size_t pass = 0; pass < sc.followers.size(); ++pass)
+    for (std::size_t i = 0; i < sc.followers.size(); ++i) {
+      const std::size_t m = sc.follower_member(i), ahead = sc.followed_member(i);
+      if (done[m] || !done[ahead]) continue;
+      const esc::EnvelopeLimits& e = sc.followers[i].envelope;
+      boxes[m] = {boxes[ahead].lo_m + Eigen::Vector3d(e.x_m, e.y_min_m, e.z_min_m),
+                  boxes[ahead].hi_m + Eigen::Vector3d(e.x_m, e.y_max_m, e.z_max_m)};
+      done[m] = true;
+    }
+  return boxes;
+}
+
 esc::EnvelopeLimits default_envelope(const Eigen::Vector3d& start_m, double span_m) {
   esc::EnvelopeLimits e;
   const double side = start_m.y() >= 0.0 ? 1.0 : -1.0;
   // Stay on the start side: crossing behind the leader means flying through its downwash.
-  e.y_min_m = side > 0 ? 0.25 * span_m : -4.0 * span_m;
-  e.y_max_m = side > 0 ? 4.0 * span_m : -0.25 * span_m;
+  e.y_min_m = side > 0 ? 0.5 * span_m : -4.0 * span_m;
+  e.y_max_m = side > 0 ? 4.0 * span_m : -0.5 * span_m;
   e.z_min_m = -1.0 * span_m;
   e.z_max_m = 1.5 * span_m;
   e.x_m = start_m.x();
@@ -213,9 +378,11 @@ esc::EnvelopeLimits default_envelope(const Eigen::Vector3d& start_m, double span
 Scenario paper_single_scenario() {
   Scenario sc;
   sc.name = "paper-single";
-  const double b = sc.leader.aircraft.span_m;
+  sc.leaders.emplace_back();
+  const double b = sc.span_m();
   FollowerSpec f;
   f.id = "follower1";
+  f.follows = sc.leaders.front().id;
   f.start_m = Eigen::Vector3d(-3.0 * b, 2.4 * b, 0.6 * b);
   f.envelope = default_envelope(f.start_m, b);
   sc.followers.push_back(f);
@@ -238,20 +405,21 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& source)
   aero::wake_options_table().read(sc.wake, wake);
   wake.finish();
 
-  Section leader = top.child("leader");
-  leader_table().read(sc.leader, leader, params::Context{&sc.leader.aircraft.span_m});
-  leader.finish();
-
+  read_leaders(sc, top);
   const YAML::Node followers = top.get("followers");
   if (!followers || !followers.IsSequence() || followers.size() == 0)
     top.fail("followers", "required: a list of at least one follower");
-  std::set<std::string> ids{sc.leader.id};
+  std::set<std::string> ids;
+  for (const LeaderSpec& l : sc.leaders) ids.insert(l.id);
   for (std::size_t i = 0; i < followers.size(); ++i) {
     const std::string path = "followers[" + std::to_string(i) + "]";
-    FollowerSpec f = read_follower(Section(followers[i], source, path), sc.leader, "follower" + std::to_string(i + 1));
+    FollowerSpec f = read_follower(top.item(followers[i], path), sc, "follower" + std::to_string(i + 1));
     if (!ids.insert(f.id).second) top.fail(path + ".id", "duplicate id '" + f.id + "'");
     sc.followers.push_back(std::move(f));
   }
+  check_follows(sc, top);
+  check_separation(sc, top);
+  check_dither(sc, top);
   top.finish();
   if (sc.ticks() < 1) top.fail("duration_s", "shorter than one tick");
   return sc;
@@ -269,7 +437,8 @@ std::string to_yaml(const Scenario& sc) {
   std::string o = "# resolved by upwash: every default filled in; lengths in metres\n";
   o += block(scenario_table(), sc, "", false);
   o += "wake:\n" + block(aero::wake_options_table(), sc.wake, "  ", true);
-  o += "leader:\n" + block(leader_table(), sc.leader, "  ", false);
+  o += "leaders:\n";
+  for (const LeaderSpec& l : sc.leaders) o += "  - " + block(leader_table(), l, "    ", false).substr(4);
   o += "followers:\n";
   for (const FollowerSpec& f : sc.followers) {
     const std::string first = block(follower_table(), f, "    ", false);
@@ -289,8 +458,8 @@ std::vector<params::ParameterSet> parameter_sets() {
       {"(top level)", "the run; also `description` (free text, ignored)", scenario_table().describe(Scenario{})},
       {"wake", "the wake model (also `--set` of `upwash-lab wake` and `map`)",
        aero::wake_options_table().describe(aero::WakeOptions{})},
-      {"leader", "the formation's leader", leader_table().describe(LeaderSpec{})},
-      {"followers[]", "each follower; also `follows` (the leader's id), `controller` and the sections below",
+      {"leaders[]", "each leader (or `leader:`, one mapping, for a single leader)", leader_table().describe(LeaderSpec{})},
+      {"followers[]", "each follower; also `controller` and the sections below",
        follower_table().describe(FollowerSpec{})},
   };
   std::vector<std::string> words;

@@ -94,11 +94,11 @@ const params::Table<PerturbationParams>& perturbation_table() {
 const params::Table<EnvelopeLimits>& envelope_table() {
   using R = params::Rows<EnvelopeLimits>;
   static const params::Table<EnvelopeLimits> table({
-      R::length("y_min", &EnvelopeLimits::y_min_m, "lateral box, lower edge (default: 0.25b on the start side)"),
+      R::length("y_min", &EnvelopeLimits::y_min_m, "lateral box, lower edge (default: 0.5b on the start side)"),
       R::length("y_max", &EnvelopeLimits::y_max_m, "lateral box, upper edge (default: 4b on the start side)"),
       R::length("z_min", &EnvelopeLimits::z_min_m, "vertical box, lower edge"),
       R::length("z_max", &EnvelopeLimits::z_max_m, "vertical box, upper edge"),
-      R::length("min_separation", &EnvelopeLimits::min_separation_m, "least 3-D distance to the leader"),
+      R::length("min_separation", &EnvelopeLimits::min_separation_m, "least 3-D distance to the aircraft it follows (and to every other aircraft: checked at load)"),
       R::number("max_rate_mps", &EnvelopeLimits::max_rate_mps, "m/s", Bound::Positive, "command rate cap"),
   });
   return table;

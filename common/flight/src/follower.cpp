@@ -2,26 +2,26 @@
 
 namespace upwash::flight {
 
+aero::AircraftPose predict_pose(const AircraftState& newest, std::uint64_t newest_tick, std::uint64_t tick,
+                                double dt_s) {
+  const double ahead_s = static_cast<double>(tick - newest_tick) * dt_s;
+  return {newest.pose.position_m + newest.velocity_mps * ahead_s, newest.pose.yaw_rad};
+}
+
 Follower::Follower(std::string id, const aero::AircraftParams& params, const Eigen::Vector3d& start_rel_m,
                    std::unique_ptr<Autopilot> autopilot, double noise_std, std::uint64_t noise_seed,
-                   const LeaderPath& leader, const aero::AircraftParams& leader_params)
+                   const AircraftState& followed_start, const aero::AircraftParams& followed_params)
     : id_(std::move(id)),
       params_(params),
-      leader_params_(leader_params),
+      followed_params_(followed_params),
       x_rel_m_(start_rel_m.x()),
       autopilot_(std::move(autopilot)),
       noise_std_(noise_std),
       rng_(noise_seed),
-      leader_(leader) {
-  const aero::AircraftPose lp = leader_.pose_at(0.0);
-  autopilot_->reset(aero::body_to_world(lp, leader_params_.alpha_rad, start_rel_m));
-  yaw_rad_ = lp.yaw_rad;
-}
-
-aero::AircraftPose Follower::pose() const { return {autopilot_->position(), yaw_rad_}; }
-
-Eigen::Vector3d Follower::relative_position(double t_s) const {
-  return aero::world_to_body(leader_.pose_at(t_s), leader_params_.alpha_rad, autopilot_->position());
+      yaw_rad_(followed_start.pose.yaw_rad),
+      velocity_mps_(followed_start.velocity_mps) {
+  autopilot_->reset(aero::body_to_world(followed_start.pose, followed_params_.alpha_rad, start_rel_m));
+  relative_m_ = aero::world_to_body(followed_start.pose, followed_params_.alpha_rad, autopilot_->position());
 }
 
 double Follower::measure(double true_delta_cd) {
@@ -29,14 +29,15 @@ double Follower::measure(double true_delta_cd) {
   return true_delta_cd + noise_std_ * normal_(rng_);
 }
 
-void Follower::step(const Eigen::Vector2d& command_yz_m, double t_next_s, double dt_s) {
-  const aero::AircraftPose now = leader_.pose_at(t_next_s - dt_s);
-  const aero::AircraftPose next = leader_.pose_at(t_next_s);
-  const Eigen::Vector3d target = aero::body_to_world(next, leader_params_.alpha_rad,
+void Follower::step(const Eigen::Vector2d& command_yz_m, const aero::AircraftPose& followed_at,
+                    const Eigen::Vector3d& followed_velocity_mps, double dt_s) {
+  const Eigen::Vector3d from_m = autopilot_->position();
+  const Eigen::Vector3d target = aero::body_to_world(followed_at, followed_params_.alpha_rad,
                                                      Eigen::Vector3d(x_rel_m_, command_yz_m.x(), command_yz_m.y()));
-  const Eigen::Vector3d leader_velocity_mps = (next.position_m - now.position_m) / dt_s;
-  autopilot_->step(target, leader_velocity_mps, dt_s);
-  yaw_rad_ = next.yaw_rad;  // a follower flies parallel to its leader
+  autopilot_->step(target, followed_velocity_mps, dt_s);
+  yaw_rad_ = followed_at.yaw_rad;  // a follower flies parallel to the aircraft it follows
+  velocity_mps_ = (autopilot_->position() - from_m) / dt_s;
+  relative_m_ = aero::world_to_body(followed_at, followed_params_.alpha_rad, autopilot_->position());
 }
 
 std::uint64_t stream_seed(std::uint64_t run_seed, const std::string& id) {

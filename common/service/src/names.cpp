@@ -14,6 +14,10 @@ std::string follower_partition(std::string_view follower_id) {
   return std::string("upwash.follower.").append(follower_id);
 }
 
+std::string aircraft_partition(std::string_view aircraft_id) {
+  return std::string("upwash.aircraft.").append(aircraft_id);
+}
+
 std::string_view executable_name(Program program) noexcept {
   switch (program) {
     case Program::recorder:
@@ -41,7 +45,7 @@ std::vector<ProcessSpec> process_table(const config::Scenario& sc, int shards) {
     table.push_back({wake_name(i), Program::wake, {"--shard", std::to_string(i), "--shards", shard_count}, false});
   for (const config::FollowerSpec& f : sc.followers)
     table.push_back({esc_name(f.id), Program::esc, {"--id", f.id}, false});
-  table.push_back({uav_name(sc.leader.id), Program::uav, {"--id", sc.leader.id}, false});
+  for (const config::LeaderSpec& l : sc.leaders) table.push_back({uav_name(l.id), Program::uav, {"--id", l.id}, false});
   for (const config::FollowerSpec& f : sc.followers)
     table.push_back({uav_name(f.id), Program::uav, {"--id", f.id}, false});
   table.push_back({std::string(kClockName), Program::clock, {"--shards", shard_count}, false});
@@ -55,9 +59,8 @@ std::vector<ExpectedParticipant> expected_participants(const config::Scenario& s
   return out;
 }
 
-AircraftIndex::AircraftIndex(const config::Scenario& sc) {
-  ids_.push_back(sc.leader.id);
-  for (const config::FollowerSpec& f : sc.followers) ids_.push_back(f.id);
+AircraftIndex::AircraftIndex(const config::Scenario& sc) : leaders_(sc.leaders.size()) {
+  for (std::size_t m = 0; m < sc.members(); ++m) ids_.push_back(sc.member_id(m));
 }
 
 int AircraftIndex::find(std::string_view id) const noexcept {
@@ -69,7 +72,7 @@ int AircraftIndex::find(std::string_view id) const noexcept {
 
 int AircraftIndex::find_follower(std::string_view id) const noexcept {
   const int member = find(id);
-  return member >= 1 ? member - 1 : -1;
+  return member >= static_cast<int>(leaders_) ? member - static_cast<int>(leaders_) : -1;
 }
 
 }  // namespace upwash::service

@@ -104,7 +104,7 @@ void write_summary(const std::filesystem::path& dir, const std::string& vendor,
   j["processes"] = nlohmann::json::array();
   for (const ProcessRecord& p : processes)
     j["processes"].push_back({{"name", p.name}, {"pid", p.pid}, {"exit_code", p.exit_code}});
-  const double b = sc.leader.aircraft.span_m;
+  const double b = sc.span_m();
   j["followers"] = nlohmann::json::object();
   for (const FollowerResult& f : result.followers) {
     const ConvergenceMetrics& m = f.metrics;
@@ -133,7 +133,7 @@ std::string summary_table(const config::Scenario& sc, const RunResult& result) {
   std::snprintf(line, sizeof line, "%-12s %-9s %9s %22s %17s %10s %10s\n", "follower", "converged", "t_conv[s]",
                 "final (x,y,z) [b]", "optimum (y,z) [b]", "saved [%]", "best [%]");
   o << line;
-  const double b = sc.leader.aircraft.span_m;
+  const double b = sc.span_m();
   for (const FollowerResult& f : result.followers) {
     std::snprintf(line, sizeof line, "%-12s %-9s %9.2f   (%5.2f, %5.3f, %5.3f)    (%6.3f, %5.3f) %10.1f %10.1f\n",
                   f.id.c_str(), f.metrics.converged ? "yes" : "no", f.metrics.t_converge_s, f.final_offset_b.x(),

@@ -1,6 +1,7 @@
 #include "upwash/sim/run_tally.hpp"
 
 #include "upwash/aero/wake_model.hpp"
+#include "upwash/sim/factory.hpp"
 
 #include <utility>
 
@@ -11,20 +12,24 @@ RunTally::RunTally(const config::Scenario& scenario, const TallyOptions& options
       keep_tracks_(options.keep_tracks),
       have_optima_(options.find_optima || options.known_optima.size() == scenario.followers.size()),
       need_tracks_(keep_tracks_ || have_optima_),
+      find_optima_(options.find_optima && options.known_optima.size() != scenario.followers.size()),
       followers_(scenario.followers.size()),
       results_(scenario.followers.size()) {
   const bool known = options.known_optima.size() == scenario.followers.size();
-  const aero::WakeModel model(scenario.wake);
   for (std::size_t i = 0; i < results_.size(); ++i) {
-    const config::FollowerSpec& spec = scenario.followers[i];
-    results_[i].id = spec.id;
-    if (known)
-      results_[i].optimum = options.known_optima[i];
-    else if (options.find_optima)
-      results_[i].optimum = find_optimum(model, scenario.leader.aircraft, spec.aircraft, spec.start_m.x(),
-                                         spec.start_m.y() >= 0 ? 1 : -1);
+    results_[i].id = scenario.followers[i].id;
+    if (known) results_[i].optimum = options.known_optima[i];
     if (need_tracks_) followers_[i].track.reserve(scenario.ticks());
   }
+}
+
+void RunTally::add_poses(std::uint64_t tick, const std::vector<aero::AircraftPose>& poses) {
+  for (std::size_t a = 0; a < poses.size(); ++a)
+    for (std::size_t b = a + 1; b < poses.size(); ++b) {
+      const double d = (poses[a].position_m - poses[b].position_m).norm();
+      if (d < closest_.distance_m) closest_ = {d, tick, scenario_.member_id(a), scenario_.member_id(b)};
+    }
+  last_poses_ = poses;
 }
 
 void RunTally::add(std::size_t follower, std::uint64_t tick, const Eigen::Vector3d& relative_m, double delta_cd_true,
@@ -42,7 +47,14 @@ void RunTally::add(std::size_t follower, std::uint64_t tick, const Eigen::Vector
 }
 
 RunResult RunTally::finish(std::uint64_t ticks) {
-  const double b = scenario_.leader.aircraft.span_m;
+  const double b = scenario_.span_m();
+  if (find_optima_) {
+    if (last_poses_.empty())
+      for (const flight::AircraftState& s : initial_states(scenario_)) last_poses_.push_back(s.pose);
+    const aero::WakeModel model(scenario_.wake);
+    for (std::size_t i = 0; i < results_.size(); ++i)
+      results_[i].optimum = find_formation_optimum(model, scenario_, i, last_poses_);
+  }
   for (std::size_t i = 0; i < results_.size(); ++i) {
     Follower& f = followers_[i];
     FollowerResult& r = results_[i];
@@ -55,7 +67,7 @@ RunResult RunTally::finish(std::uint64_t ticks) {
           convergence_metrics(f.track, Eigen::Vector2d(r.optimum.y_m, r.optimum.z_m), b, scenario_.converge_radius_b);
     if (keep_tracks_) r.track = std::move(f.track);
   }
-  return {std::move(results_), ticks};
+  return {std::move(results_), ticks, closest_};
 }
 
 }  // namespace upwash::sim

@@ -78,7 +78,7 @@ TuningProblem::TuningProblem(const config::Scenario& base, CostSource source, Tu
     : space_(std::move(space)), settings_(std::move(settings)), scenario_(base) {
   if (base.followers.empty()) throw std::invalid_argument("tune: the scenario has no follower");
   if (settings_.starts_b.empty()) throw std::invalid_argument("tune: no start");
-  const double b = base.leader.aircraft.span_m;
+  const double b = base.span_m();
   config::FollowerSpec tuned = base.followers.front();
   tuned.controller.choose<esc::NewtonRaphsonParams>();
   const esc::NewtonRaphsonFilter::Config& filter = tuned.controller.params<esc::NewtonRaphsonParams>().filter;
@@ -112,7 +112,7 @@ config::Scenario TuningProblem::scenario_with(const NoiseCovariances& covariance
 TuningEvaluation TuningProblem::evaluate(const NoiseCovariances& covariances) const {
   const sim::RunResult run = sim::run_scenario(scenario_with(covariances), context_->run_options());
   TuningEvaluation e;
-  const double b = scenario_.leader.aircraft.span_m;
+  const double b = scenario_.span_m();
   for (std::size_t i = 0; i < run.followers.size(); ++i) {
     const sim::FollowerResult& f = run.followers[i];
     StartOutcome s;

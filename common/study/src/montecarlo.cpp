@@ -40,7 +40,7 @@ class EnvelopeMonitor final : public sim::RunObserver {
       : scenario_(sc),
         every_(path_every_ticks),
         tolerance_m_(tolerance_m),
-        span_m_(sc.leader.aircraft.span_m),
+        span_m_(sc.span_m()),
         followers_(sc.followers.size()) {
     for (std::size_t i = 0; i < sc.followers.size(); ++i) followers_[i].id = sc.followers[i].id;
   }
@@ -86,7 +86,7 @@ Percentiles Percentiles::of(const std::vector<double>& values) {
 
 std::vector<Eigen::Vector3d> monte_carlo_starts(const config::Scenario& sc, const StartRegion& region,
                                                 std::uint64_t seed, int index) {
-  const double b = sc.leader.aircraft.span_m;
+  const double b = sc.span_m();
   UniformStream u(splitmix64(seed) ^ splitmix64(0x5eed0000ULL + static_cast<std::uint64_t>(index)));
   std::vector<Eigen::Vector3d> starts;
   for (const config::FollowerSpec& f : sc.followers) {
@@ -140,7 +140,7 @@ MonteCarloResult run_monte_carlo(const config::Scenario& scenario, const MonteCa
   MonteCarloResult result;
   result.optima = context.optima();
   result.runs.resize(static_cast<std::size_t>(settings.runs));
-  const double b = scenario.leader.aircraft.span_m;
+  const double b = scenario.span_m();
   detail::parallel_for(
       result.runs.size(), settings.threads,
       [&](std::size_t i) {

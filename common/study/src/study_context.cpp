@@ -37,7 +37,7 @@ StudyContext::StudyContext(const config::Scenario& scenario, CostSource source, 
     : source_(source), scenario_(scenario) {
   if (scenario.followers.empty()) throw std::invalid_argument("study: the scenario has no follower");
   model_ = std::make_shared<const aero::WakeModel>(scenario.wake);
-  const aero::AircraftParams& leader = scenario.leader.aircraft;
+  const aero::AircraftParams& leader = scenario.leaders.front().aircraft;
   const double b = leader.span_m;
 
   // One optimum search per distinct (x, side, aircraft): each costs ~30 ms.
@@ -101,7 +101,7 @@ sim::RunOptions StudyContext::run_options() const {
 
 double StudyContext::delta_cd(std::size_t index, const Eigen::Vector3d& relative_m) const {
   if (source_ == CostSource::Table) return tables_.at(index)->delta_cd(std::abs(relative_m.y()), relative_m.z());
-  return model_->follower_coefficients(scenario_.leader.aircraft, scenario_.followers.at(index).aircraft, relative_m)
+  return model_->follower_coefficients(scenario_.leaders.front().aircraft, scenario_.followers.at(index).aircraft, relative_m)
       .delta_cd;
 }
 

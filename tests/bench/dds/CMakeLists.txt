@@ -7,7 +7,7 @@ if(UPWASH_BUILD_DDS)
   upwash_target_defaults(upwash_dds_bench_support)
 
   add_executable(upwash-dds-bench-peer peer.cpp)
-  target_link_libraries(upwash-dds-bench-peer PRIVATE upwash_dds_bench_support upwash::dds upwash::sim upwash::config
+  target_link_libraries(upwash-dds-bench-peer PRIVATE upwash_dds_bench_support upwash::dds upwash::sim upwash::config upwash::service
                                                       upwash::aero CLI11::CLI11 nlohmann_json::nlohmann_json
                                                       Threads::Threads)
   upwash_target_defaults(upwash-dds-bench-peer)

@@ -144,7 +144,7 @@ std::string write_scenario(const Context& ctx, const std::string& base_path, int
     sc.followers.resize(1);
   } else {
     const config::FollowerSpec prototype = sc.followers.front();
-    const double b = sc.leader.aircraft.span_m;
+    const double b = sc.span_m();
     const int per_side = (followers + 1) / 2;
     sc.followers.clear();
     for (int j = 0; j < followers; ++j) {
@@ -452,7 +452,7 @@ json run_all(const Options& o) {
   Context ctx(o);
   const config::Scenario sc = config::load_scenario(o.scenario);
   const std::string asker = sc.followers.front().id;
-  const std::vector<std::string> idle{sc.leader.id};
+  const std::vector<std::string> idle{sc.leaders.front().id};
 
   // How quiet the machine is before anything starts (the load average lags by a minute).
   const MachineCpu quiet_start = machine_cpu();
@@ -510,7 +510,7 @@ json run_all(const Options& o) {
                                            .raw = raw,
                                            .scenario_path = path,
                                            .askers = askers,
-                                           .idle_aircraft = {generated.leader.id},
+                                           .idle_aircraft = {generated.leaders.front().id},
                                            .client_processes = o.client_processes});
       });
     }

@@ -42,6 +42,7 @@
 #include "upwash/config/scenario.hpp"
 #include "upwash/dds/dds.hpp"
 #include "upwash/flight/leader_path.hpp"
+#include "upwash/service/names.hpp"
 #include "upwash/sim/factory.hpp"
 
 namespace {
@@ -56,16 +57,16 @@ using bench::monotonic_now_ns;
 class PoseBook {
  public:
   explicit PoseBook(const config::Scenario& scenario)
-      : scenario_(scenario), path_(sim::make_leader_path(scenario.leader)) {}
+      : scenario_(scenario), path_(sim::make_leader_path(scenario.leaders.front())) {}
 
-  [[nodiscard]] bool knows(const std::string& id) const { return id == scenario_.leader.id || follower(id); }
+  [[nodiscard]] bool knows(const std::string& id) const { return id == scenario_.leaders.front().id || follower(id); }
 
   [[nodiscard]] Pose pose(const std::string& id, std::uint64_t tick) const {
     const double t_s = static_cast<double>(tick) * scenario_.dt_s;
     aero::AircraftPose p = path_->pose_at(t_s);
     if (const config::FollowerSpec* f = follower(id))
-      p.position_m = aero::body_to_world(p, scenario_.leader.aircraft.alpha_rad, f->start_m);
-    const double speed_mps = scenario_.leader.aircraft.speed_mps;
+      p.position_m = aero::body_to_world(p, scenario_.leaders.front().aircraft.alpha_rad, f->start_m);
+    const double speed_mps = scenario_.leaders.front().aircraft.speed_mps;
     return {.id = id,
             .tick = tick,
             .t_s = t_s,
@@ -80,10 +81,10 @@ class PoseBook {
 
   [[nodiscard]] AircraftInfo info(const std::string& id) const {
     const config::FollowerSpec* f = follower(id);
-    const aero::AircraftParams& a = f ? f->aircraft : scenario_.leader.aircraft;
+    const aero::AircraftParams& a = f ? f->aircraft : scenario_.leaders.front().aircraft;
     return {.id = id,
             .role = f ? AircraftRole::follower : AircraftRole::leader,
-            .leader_id = f ? scenario_.leader.id : "",
+            .leader_id = f ? scenario_.leaders.front().id : "",
             .span_m = a.span_m,
             .area_m2 = a.area_m2,
             .speed_mps = a.speed_mps,
@@ -133,7 +134,7 @@ struct GoSignal {
 /// One aircraft whose Pose this client publishes, with its own writer (as its upwash-uav would).
 struct PosedAircraft {
   PosedAircraft(const Participant& participant, std::string aircraft_id)
-      : id(std::move(aircraft_id)), writer(participant) {}
+      : id(std::move(aircraft_id)), writer(participant, EndpointOptions{service::aircraft_partition(id)}) {}
   std::string id;
   Writer<Pose> writer;
 };

@@ -31,7 +31,7 @@ TEST(Parameters, EveryScenarioKeyIsListed) {
   std::string all;
   for (const auto& set : upwash::config::parameter_sets())
     for (const auto& row : set.rows) all += "|" + set.name + "." + row.key + "|";
-  for (const std::string key : {"(top level).dt_s", "wake.quadrature_nodes", "leader.aircraft.alpha_deg",
+  for (const std::string key : {"(top level).dt_s", "wake.quadrature_nodes", "leaders[].aircraft.alpha_deg", "followers[].follows",
                                 "followers[].start", "followers[].controller", "followers[].nr.dither.amplitude",
                                 "followers[].classic.r_diag", "followers[].perturbation.highpass_rps",
                                 "followers[].envelope.max_rate_mps", "followers[].second_order.damping"})

@@ -37,7 +37,7 @@ TEST(Scenario, MinimalUsesPaperDefaults) {
   EXPECT_DOUBLE_EQ(sc.followers[0].start_m.y(), 2.4 * b);
   EXPECT_DOUBLE_EQ(sc.dt_s, 1e-3);
   EXPECT_EQ(sc.ticks(), 20000u);
-  EXPECT_DOUBLE_EQ(sc.leader.aircraft.speed_mps, 152.0);
+  EXPECT_DOUBLE_EQ(sc.leaders.front().aircraft.speed_mps, 152.0);
   EXPECT_GT(sc.followers[0].envelope.y_min_m, 0.0) << "a left follower's box stays on the left";
 }
 
@@ -156,15 +156,84 @@ TEST(Scenario, RangesAndListsKeepTheirReasons) {
   EXPECT_EQ(refusal("wake: {stations: 0}\n" + kMinimal), "test.yaml: wake.stations: must be >= 1, got 0");
   EXPECT_EQ(refusal("wake: {colour: red}\n" + kMinimal), "test.yaml: wake.colour: unknown key");
   EXPECT_EQ(refusal("leader: {id: ''}\n" + kMinimal), "test.yaml: leader.id: must be 1 to 31 characters");
+  EXPECT_EQ(refusal("leaders: [{id: ''}]\n" + kMinimal), "test.yaml: leaders[0].id: must be 1 to 31 characters");
   EXPECT_EQ(
       refusal(R"(
 followers:
   - start: [-3b, 2.4b, 0.6b]
     follows: someone
 )"),
-      "test.yaml: followers[0].follows: only the leader 'leader' can be followed (chains fly as offsets from it)");
+      "test.yaml: followers[0].follows: unknown aircraft 'someone'");
   EXPECT_EQ(refusal("followers:\n  - id: f1\n"),
-            "test.yaml: followers[0].start: required: [x, y, z] in the leader's body frame, e.g. [-3b, 2.4b, 0.6b]");
+            "test.yaml: followers[0].start: required: [x, y, z] in the followed aircraft's body frame, e.g. [-3b, "
+            "2.4b, 0.6b]");
+}
+
+TEST(Scenario, FormationsAreRefusedWithTheirReason) {
+  EXPECT_EQ(refusal(R"(
+followers:
+  - {id: a, follows: b, start: [-3b, 2b, 0]}
+  - {id: b, follows: a, start: [-3b, 2b, 0]}
+)"),
+            "test.yaml: followers[0].follows: a cycle: a follows b follows a (every chain must end at a leader)");
+  EXPECT_EQ(refusal("followers:\n  - {id: a, follows: a, start: [-3b, 2b, 0]}\n"),
+            "test.yaml: followers[0].follows: a follower cannot follow itself");
+  EXPECT_EQ(refusal("leader: {id: x}\nleaders: [{id: y}]\n" + kMinimal),
+            "test.yaml: leader: give either `leader:` (one) or `leaders:` (a list)");
+  EXPECT_EQ(refusal("leaders: [{id: x}, {id: x}]\n" + kMinimal), "test.yaml: leaders[1].id: duplicate id 'x'");
+  // Two leaders 0.5 b apart.
+  EXPECT_EQ(refusal("leaders: [{id: x}, {id: y, lateral: 0.5b}]\nfollowers:\n  - {follows: x, start: [-3b, 2b, 0]}\n"),
+            "test.yaml: leaders[1].lateral: starts 4.572 m from 'x', inside the minimum separation of 9.144 m");
+  // Two followers behind two leaders 1.5 b apart: their starts are 0.6 b apart.
+  EXPECT_EQ(refusal(R"(
+leaders: [{id: x}, {id: y, lateral: 1.5b}]
+followers:
+  - {id: a, follows: x, start: [-3b, 0.6b, 0], envelope: {y_min: 0.5b, y_max: 0.7b}}
+  - {id: c, follows: y, start: [-3b, -0.3b, 0], envelope: {y_min: -0.4b, y_max: -0.2b}}
+)"),
+            "test.yaml: followers[1].start: starts 5.486 m from 'a', inside the minimum separation of 9.144 m");
+  // Mirrored followers whose boxes reach to 0.2 b of the centre line can come 0.4 b apart.
+  EXPECT_EQ(refusal(R"(
+followers:
+  - {id: a, start: [-3b, 2b, 0], envelope: {y_min: 0.2b}}
+  - {id: c, start: [-3b, -2b, 0]}
+)"),
+            "test.yaml: followers[1].envelope: its envelope lets it come within 6.401 m of 'a' (minimum separation "
+            "9.144 m): narrow the envelopes so they keep apart");
+  EXPECT_EQ(refusal(R"(
+followers:
+  - {id: a, start: [-3b, 2b, 0]}
+  - {id: c, follows: a, start: [-3b, 2b, 0]}
+)"),
+            "test.yaml: followers[1].nr.dither: the same dither frequency as 'a', which it follows: give it its own "
+            "(omega_y_rps, omega_z_rps), e.g. 1.23 times theirs");
+}
+
+TEST(Scenario, SeveralLeadersAndChainsAreMembersInFileOrder) {
+  const Scenario sc = parse_scenario(R"(
+leaders:
+  - {id: east}
+  - {id: west, lateral: -12b, along: 3b}
+followers:
+  - {id: e2, follows: e1, start: [-3b, 1.4b, 0.3b], nr: {dither: {omega_y_rps: 37, omega_z_rps: 37}}}
+  - {id: e1, start: [-3b, 1.4b, 0.3b]}
+  - {id: w1, follows: west, start: [-3b, -1.4b, 0.3b]}
+)",
+                                     "test.yaml");
+  ASSERT_EQ(sc.members(), 5u);
+  EXPECT_EQ(sc.member_id(1), "west");
+  EXPECT_EQ(sc.member_id(2), "e2");
+  EXPECT_EQ(sc.followers[1].follows, "east") << "the default is the first leader";
+  EXPECT_EQ(sc.followed_member(0), 3u);
+  EXPECT_EQ(sc.find_member("w1"), 4);
+  EXPECT_EQ(sc.find_member("nobody"), -1);
+  EXPECT_DOUBLE_EQ(sc.leaders[1].lateral_m, -12 * 9.144);
+  const std::vector<upwash::config::ReachBox> boxes = upwash::config::reach_boxes(sc);
+  EXPECT_DOUBLE_EQ(boxes[2].lo_m.x(), -6 * 9.144) << "a chain adds up";
+  EXPECT_DOUBLE_EQ(boxes[2].lo_m.y(), 1.0 * 9.144);
+  EXPECT_DOUBLE_EQ(boxes[4].hi_m.y(), -12.5 * 9.144);
+  const Scenario again = parse_scenario(upwash::config::to_yaml(sc), "resolved.yaml");
+  EXPECT_EQ(upwash::config::to_yaml(again), upwash::config::to_yaml(sc));
 }
 
 TEST(Scenario, SpansAndDegreesAreConverted) {
@@ -177,8 +246,8 @@ followers:
     nr: {dither: {amplitude: 0.01b}}
 )",
                                      "test.yaml");
-  EXPECT_DOUBLE_EQ(sc.leader.meander_amplitude_m, 5.0);
-  EXPECT_DOUBLE_EQ(sc.leader.aircraft.alpha_rad, 3.14159265358979323846 / 2);
+  EXPECT_DOUBLE_EQ(sc.leaders.front().meander_amplitude_m, 5.0);
+  EXPECT_DOUBLE_EQ(sc.leaders.front().aircraft.alpha_rad, 3.14159265358979323846 / 2);
   EXPECT_DOUBLE_EQ(sc.followers[0].start_m.y(), 24.0) << "followers count spans of the leader";
   EXPECT_DOUBLE_EQ(sc.followers[0].controller.params<upwash::esc::NewtonRaphsonParams>().dither.amplitude_m, 0.1);
 }

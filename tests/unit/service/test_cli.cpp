@@ -52,14 +52,14 @@ TEST(ServiceCli, GivesTheBodyTheLoadedScenarioAndDomainAndReturnsItsCode) {
       {"--scenario", good_scenario().str(), "--domain", "17"},
       [&](const ServiceContext& ctx) {
         seen_domain = ctx.domain;
-        seen_leader = ctx.scenario.leader.id;
+        seen_leader = ctx.scenario.leaders.front().id;
         EXPECT_EQ(ctx.program, "upwash-test");
         return 7;
       },
       err);
   EXPECT_EQ(code, 7);
   EXPECT_EQ(seen_domain, 17);
-  EXPECT_EQ(seen_leader, config::paper_single_scenario().leader.id);
+  EXPECT_EQ(seen_leader, config::paper_single_scenario().leaders.front().id);
   EXPECT_EQ(err, "");
 }
 

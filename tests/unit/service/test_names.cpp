@@ -27,7 +27,7 @@ TEST(Names, TheProcessTableStartsTheRecorderFirstAndTheClockLast) {
   const std::vector<ProcessSpec> table = process_table(sc, 2);
   std::vector<std::string> names;
   for (const ProcessSpec& p : table) names.push_back(p.name);
-  const std::string leader = uav_name(sc.leader.id);
+  const std::string leader = uav_name(sc.leaders.front().id);
   EXPECT_EQ(names, (std::vector<std::string>{"recorder", "wake/0", "wake/1", "esc/follower1", "esc/follower2", leader,
                                              "uav/follower1", "uav/follower2", "clock"}));
   using Args = std::vector<std::string>;
@@ -39,7 +39,7 @@ TEST(Names, TheProcessTableStartsTheRecorderFirstAndTheClockLast) {
   EXPECT_EQ(table[4].program, Program::esc);
   EXPECT_EQ(table[4].arguments, (Args{"--id", "follower2"}));
   EXPECT_EQ(table[5].program, Program::uav);
-  EXPECT_EQ(table[5].arguments, (Args{"--id", sc.leader.id}));
+  EXPECT_EQ(table[5].arguments, (Args{"--id", sc.leaders.front().id}));
   EXPECT_EQ(table[8].program, Program::clock);
   EXPECT_EQ(table[8].arguments, (Args{"--shards", "2"}));
 }
@@ -59,7 +59,7 @@ TEST(Names, TheClockWaitsForEveryoneAndTheBarrierIsTheRecorder) {
     names.push_back(p.name);
     if (p.barrier) barrier.push_back(p.name);
   }
-  const std::string leader = uav_name(sc.leader.id);
+  const std::string leader = uav_name(sc.leaders.front().id);
   EXPECT_EQ(names, (std::vector<std::string>{"recorder", "wake/0", "wake/1", "esc/follower1", "esc/follower2", leader,
                                              "uav/follower1", "uav/follower2"}));
   EXPECT_EQ(barrier, (std::vector<std::string>{"recorder"}));
@@ -79,11 +79,11 @@ TEST(Names, AircraftIndexIsLeaderThenFollowersInScenarioOrder) {
   const AircraftIndex index(sc);
   ASSERT_EQ(index.size(), 3U);
   EXPECT_EQ(index.followers(), 2U);
-  EXPECT_EQ(index.id(0), sc.leader.id);
-  EXPECT_EQ(index.find(sc.leader.id), 0);
+  EXPECT_EQ(index.id(0), sc.leaders.front().id);
+  EXPECT_EQ(index.find(sc.leaders.front().id), 0);
   EXPECT_EQ(index.find("follower2"), 2);
   EXPECT_EQ(index.find("nobody"), -1);
-  EXPECT_EQ(index.find_follower(sc.leader.id), -1) << "the leader is not a follower";
+  EXPECT_EQ(index.find_follower(sc.leaders.front().id), -1) << "the leader is not a follower";
   EXPECT_EQ(index.find_follower("follower1"), 0);
   EXPECT_EQ(index.find_follower("follower2"), 1);
   EXPECT_EQ(index.follower_id(1), "follower2");

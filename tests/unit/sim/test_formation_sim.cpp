@@ -47,9 +47,9 @@ TEST(FormationSim, ThreeAircraftFollowersConvergeOnTheirOwnSides) {
   config::Scenario sc = config::paper_single_scenario();
   config::FollowerSpec right = sc.followers[0];
   right.id = "follower2";
-  right.start_m.y() = -2.6 * sc.leader.aircraft.span_m;
-  right.start_m.z() = 0.7 * sc.leader.aircraft.span_m;
-  right.envelope = config::default_envelope(right.start_m, sc.leader.aircraft.span_m);
+  right.start_m.y() = -2.6 * sc.span_m();
+  right.start_m.z() = 0.7 * sc.span_m();
+  right.envelope = config::default_envelope(right.start_m, sc.span_m());
   sc.followers.push_back(right);
   const sim::RunResult r = sim::run_scenario(sc);
   ASSERT_EQ(r.followers.size(), 2u);

@@ -104,7 +104,7 @@ TEST(TuningProblem, BothStartsAreFlownAndSummed) {
   fitness.table_step_b = 0.1;
   const study::TuningProblem problem(sc, study::CostSource::Table, fitness);
   ASSERT_EQ(problem.scenario().followers.size(), 2u);
-  const double b = sc.leader.aircraft.span_m;
+  const double b = sc.span_m();
   EXPECT_NEAR(problem.scenario().followers[0].start_m.y(), 2.4 * b, 1e-12);
   EXPECT_NEAR(problem.scenario().followers[1].start_m.z(), 0.7 * b, 1e-12);
   const study::TuningEvaluation e = problem.evaluate(project_defaults());

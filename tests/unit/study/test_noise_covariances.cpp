@@ -66,7 +66,7 @@ TEST(TunedFile, AppliedToAScenarioSurvivesItsResolvedYaml) {
   classic.id = "classic1";
   classic.controller.choose<esc::ClassicEkfParams>();
   classic.start_m.y() = -classic.start_m.y();
-  classic.envelope = config::default_envelope(classic.start_m, sc.leader.aircraft.span_m);
+  classic.envelope = config::default_envelope(classic.start_m, sc.span_m());
   sc.followers.push_back(classic);
   const study::NoiseCovariances c = awkward_values();
   EXPECT_EQ(study::apply_to_newton_raphson_followers(sc, c), 1);

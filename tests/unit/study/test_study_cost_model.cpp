@@ -12,10 +12,10 @@ TEST(StudyCostModel, TableMatchesTheWakeModelOnBothSides) {
   config::Scenario sc = config::paper_single_scenario();
   config::FollowerSpec right = sc.followers[0];
   right.start_m.y() = -right.start_m.y();
-  right.envelope = config::default_envelope(right.start_m, sc.leader.aircraft.span_m);
+  right.envelope = config::default_envelope(right.start_m, sc.span_m());
   sc.followers.push_back(right);
   const study::StudyContext table(sc, study::CostSource::Table), wake(sc, study::CostSource::WakeModel);
-  const double b = sc.leader.aircraft.span_m, scale = sc.followers[0].aircraft.own_induced_drag();
+  const double b = sc.span_m(), scale = sc.followers[0].aircraft.own_induced_drag();
   double worst = 0.0;
   for (double y : {0.3, 0.8, 0.9958, 1.2, 2.4, 3.9})
     for (double z : {-0.9, 0.0, 0.2361, 0.6, 1.4})

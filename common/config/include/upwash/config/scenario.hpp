@@ -13,6 +13,7 @@
 #include <cstdint>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace upwash::config {
@@ -29,12 +30,14 @@ inline constexpr std::array<params::Word<AutopilotKind>, 2> kAutopilotWords{
 inline constexpr std::array<params::Word<PathKind>, 2> kPathWords{
     {{"straight", PathKind::Straight}, {"meander", PathKind::Meander}}};
 
-/// The formation's leader.
+/// A leader: an aircraft that flies its own path.
 struct LeaderSpec {
   std::string id = "leader";
   aero::AircraftParams aircraft;
   PathKind path = PathKind::Straight;
   double altitude_m = 1000.0;
+  double lateral_m = 0.0;            ///< world y of its path's centre line (several formations abreast) [m]
+  double along_m = 0.0;              ///< world x at t = 0 (a formation ahead of another) [m]
   double meander_amplitude_m = 0.0;  ///< lateral amplitude of the meander [m]
   double meander_period_s = 20.0;    ///< its period [s]
 };
@@ -42,8 +45,9 @@ struct LeaderSpec {
 /// One follower and its controller.
 struct FollowerSpec {
   std::string id;
+  std::string follows;  ///< the aircraft it flies behind (a leader or another follower)
   aero::AircraftParams aircraft;
-  Eigen::Vector3d start_m = Eigen::Vector3d::Zero();  ///< start offset in the leader's body frame [m]
+  Eigen::Vector3d start_m = Eigen::Vector3d::Zero();  ///< start offset in the followed aircraft's body frame [m]
   esc::ControllerSettings controller;                 ///< which controller flies, and every controller's parameters
   esc::EnvelopeLimits envelope;
   AutopilotKind autopilot = AutopilotKind::Ideal;
@@ -60,11 +64,26 @@ struct Scenario {
   std::uint64_t seed = 1;
   double converge_radius_b = 0.02;  ///< "converged" = within this many spans of the optimum, and stays
   aero::WakeOptions wake;
-  LeaderSpec leader;
+  std::vector<LeaderSpec> leaders;  ///< at least one
   std::vector<FollowerSpec> followers;
 
   /// Number of ticks the run lasts (t = k dt, k = 0 .. ticks()-1).
   std::uint64_t ticks() const;
+  /// The scenario's length unit b: the first leader's span [m] (results are reported in it).
+  double span_m() const { return leaders.front().aircraft.span_m; }
+  /// Number of aircraft. Members are numbered leaders first, then followers, both in file order:
+  /// the order in which every run superposes their wakes.
+  std::size_t members() const { return leaders.size() + followers.size(); }
+  /// The id of member `member`.
+  const std::string& member_id(std::size_t member) const;
+  /// The aircraft of member `member`.
+  const aero::AircraftParams& member_aircraft(std::size_t member) const;
+  /// The member index of `id`, or -1.
+  int find_member(std::string_view id) const noexcept;
+  /// The member index of follower `follower`.
+  std::size_t follower_member(std::size_t follower) const { return leaders.size() + follower; }
+  /// The member index of the aircraft follower `follower` flies behind.
+  std::size_t followed_member(std::size_t follower) const;
 };
 
 /// A refused scenario: what() is "FILE: KEY: REASON".
@@ -88,8 +107,18 @@ std::vector<params::ParameterSet> parameter_sets();
 /// parameter_sets() as Markdown: docs/PARAMETERS.md's key list (`upwash-lab params --markdown`; a test checks).
 std::string parameters_markdown();
 
-/// Default envelope of a follower on the side of `start_m` (y > 0 left, y < 0 right).
+/// Default envelope of a follower on the side of `start_m` (y > 0 left, y < 0 right), in the
+/// followed aircraft's body frame: its own side from 0.5 b out, so that two followers mirrored
+/// behind one aircraft always keep 1 b (the default minimum separation) between them.
 esc::EnvelopeLimits default_envelope(const Eigen::Vector3d& start_m, double span_m);
+
+/// Where every member can be, as a box in the world frame of the formation's nominal heading
+/// (+x), assuming each leader keeps to its path and each follower's command to its envelope box
+/// relative to the aircraft it follows (chains add up). The load-time separation check uses it.
+struct ReachBox {
+  Eigen::Vector3d lo_m, hi_m;
+};
+std::vector<ReachBox> reach_boxes(const Scenario& scenario);
 
 /// The paper's single-follower setup (section 5.3): one leader, one NR-ESC follower starting at
 /// (-3b, 2.4b, 0.6b), 20 s at 1 kHz. deploy/scenarios/paper-single.yaml says the same (a test checks).

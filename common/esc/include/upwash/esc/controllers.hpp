@@ -9,6 +9,7 @@
 #include <any>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <typeindex>
@@ -38,6 +39,8 @@ struct ControllerType {
   std::function<std::vector<params::RowInfo>()> describe;
   /// The controller flying these parameters (see make_newton_raphson).
   std::function<std::unique_ptr<ExtremumSeeker>(const std::any&, const EnvelopeLimits&, double dt_s)> make;
+  /// Its dither, or none for a controller without one.
+  std::function<std::optional<Dither>(const std::any&)> dither;
 };
 
 /// Every registered controller, in registration order (the first is the default).
@@ -62,6 +65,12 @@ ControllerType register_controller(std::string word, std::string title, const pa
       [t] { return t->describe(P{}); },
       [make](const std::any& p, const EnvelopeLimits& env, double dt_s) {
         return make(std::any_cast<const P&>(p), env, dt_s);
+      },
+      [](const std::any& p) -> std::optional<Dither> {
+        if constexpr (requires(const P& q) { q.dither; })
+          return std::any_cast<const P&>(p).dither;
+        else
+          return std::nullopt;
       }};
 }
 
@@ -97,6 +106,8 @@ class ControllerSettings {
   /// The parameters of registered controller `i` (controller_types() order), type-erased.
   std::any& params_at(std::size_t i) { return params_.at(i); }
   const std::any& params_at(std::size_t i) const { return params_.at(i); }
+  /// The chosen controller's dither, or none.
+  std::optional<Dither> dither() const { return controller_types()[chosen_].dither(params_[chosen_]); }
   /// The chosen controller with its parameters; invalid parameters throw std::invalid_argument.
   std::unique_ptr<ExtremumSeeker> make(const EnvelopeLimits& env, double dt_s) const;
 

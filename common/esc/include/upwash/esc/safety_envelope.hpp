@@ -6,12 +6,12 @@
 
 namespace upwash::esc {
 
-/// Limits on a follower's (y, z) command in the leader's body frame [m].
+/// Limits on a follower's (y, z) command in the body frame of the aircraft it follows [m].
 struct EnvelopeLimits {
   double y_min_m = -4.0 * 9.144, y_max_m = 4.0 * 9.144;  ///< lateral box
   double z_min_m = -1.0 * 9.144, z_max_m = 1.5 * 9.144;  ///< vertical box
   double x_m = -3.0 * 9.144;                             ///< the follower's (fixed) longitudinal offset
-  double min_separation_m = 1.0 * 9.144;                 ///< least 3-D distance to the leader's reference point
+  double min_separation_m = 1.0 * 9.144;                 ///< least 3-D distance to the followed aircraft's reference point
   double max_rate_mps = 5.0;                             ///< command rate cap
 };
 

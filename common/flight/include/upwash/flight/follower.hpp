@@ -1,4 +1,4 @@
-// A follower aircraft: its autopilot, its place relative to the leader, and its drag sensor.
+// A follower aircraft: its autopilot, its place relative to the aircraft it follows, and its drag sensor.
 #pragma once
 
 #include "upwash/aero/formation_wake.hpp"
@@ -12,38 +12,51 @@
 
 namespace upwash::flight {
 
-/// One follower, flying at a commanded offset in the leader's body frame. The same object runs in
-/// the in-process simulation and inside upwash-uav, so both produce the same poses.
+/// Where the followed aircraft is believed to be at tick k, from its newest Pose (tick j < k):
+/// dead reckoning p_j + v_j (k - j) dt, heading held. A follower never waits for the Pose of the
+/// tick it flies to (a one-tick sensor lag), so the ticks do not serialise down a chain.
+aero::AircraftPose predict_pose(const AircraftState& newest, std::uint64_t newest_tick, std::uint64_t tick,
+                                double dt_s);
+
+/// One follower, flying at a commanded offset in the body frame of the aircraft it follows. The
+/// same object runs in the in-process simulation and inside upwash-uav, so both produce the same
+/// poses.
 class Follower {
  public:
-  /// `start_rel_m`: start offset in the leader's body frame (x stays fixed; the ESC moves y, z).
-  /// `noise_seed`: seed of this follower's own measurement-noise stream.
+  /// `start_rel_m`: start offset in the followed aircraft's body frame (x stays fixed; the ESC
+  /// moves y, z); `followed_start`: that aircraft's state at tick 0; `noise_seed`: seed of this
+  /// follower's own measurement-noise stream.
   Follower(std::string id, const aero::AircraftParams& params, const Eigen::Vector3d& start_rel_m,
-           std::unique_ptr<Autopilot> autopilot, double noise_std, std::uint64_t noise_seed, const LeaderPath& leader,
-           const aero::AircraftParams& leader_params);
+           std::unique_ptr<Autopilot> autopilot, double noise_std, std::uint64_t noise_seed,
+           const AircraftState& followed_start, const aero::AircraftParams& followed_params);
 
   const std::string& id() const { return id_; }
   const aero::AircraftParams& params() const { return params_; }
-  /// World pose at the current tick.
-  aero::AircraftPose pose() const;
-  /// Offset from the leader in its body frame at time t_s (the leader's pose there) [m].
-  Eigen::Vector3d relative_position(double t_s) const;
+  /// World pose and velocity at the current tick (tick 0: the start, moving with the followed aircraft).
+  AircraftState state() const { return {{autopilot_->position(), yaw_rad_}, velocity_mps_}; }
+  /// Offset from the followed aircraft in its body frame at the current tick, as this follower
+  /// knows it (from the predicted pose it flew to) [m].
+  const Eigen::Vector3d& relative_position() const { return relative_m_; }
   /// The drag measurement for a true Delta C_D: adds this follower's Gaussian noise.
   double measure(double true_delta_cd);
-  /// Fly one tick to time t_next_s towards the commanded (y, z) offset (x held at its start).
-  void step(const Eigen::Vector2d& command_yz_m, double t_next_s, double dt_s);
+  /// Fly one tick of dt_s towards the commanded (y, z) offset (x held at its start), relative to
+  /// `followed_at`, the followed aircraft's predicted pose at the new tick (predict_pose), which
+  /// moves at `followed_velocity_mps`.
+  void step(const Eigen::Vector2d& command_yz_m, const aero::AircraftPose& followed_at,
+            const Eigen::Vector3d& followed_velocity_mps, double dt_s);
 
  private:
   std::string id_;
   aero::AircraftParams params_;
-  aero::AircraftParams leader_params_;
+  aero::AircraftParams followed_params_;
   double x_rel_m_;
   std::unique_ptr<Autopilot> autopilot_;
   double noise_std_;
   std::mt19937_64 rng_;
   std::normal_distribution<double> normal_{0.0, 1.0};
-  const LeaderPath& leader_;
   double yaw_rad_ = 0.0;
+  Eigen::Vector3d velocity_mps_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d relative_m_ = Eigen::Vector3d::Zero();
 };
 
 /// A stable 64-bit seed for a named stream (FNV-1a of the id mixed with the run seed), so every

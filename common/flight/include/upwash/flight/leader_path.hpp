@@ -3,10 +3,17 @@
 
 #include "upwash/aero/formation_wake.hpp"
 
+#include <cstdint>
 #include <memory>
 #include <string>
 
 namespace upwash::flight {
+
+/// What an aircraft's Pose sample says: where it is and how it moves (world frame).
+struct AircraftState {
+  aero::AircraftPose pose;
+  Eigen::Vector3d velocity_mps = Eigen::Vector3d::Zero();
+};
 
 /// A leader's pose as a function of time; level flight at constant airspeed.
 class LeaderPath {
@@ -17,11 +24,17 @@ class LeaderPath {
   virtual std::string name() const = 0;
 };
 
-/// Straight and level along world +x at speed_mps, at altitude_m.
-std::unique_ptr<LeaderPath> make_straight_path(double speed_mps, double altitude_m);
+/// Straight and level along world +x at speed_mps, from `start_m` (world position at t = 0).
+std::unique_ptr<LeaderPath> make_straight_path(double speed_mps, const Eigen::Vector3d& start_m);
 
 /// A lateral sine meander y = A sin(2 pi t / T) while advancing at speed_mps; heading follows the
 /// path tangent, so the wake (and the optimum) swings with it: the paper's "meandering leader".
-std::unique_ptr<LeaderPath> make_meander_path(double speed_mps, double altitude_m, double amplitude_m, double period_s);
+/// `start_m` is the centre line's position at t = 0.
+std::unique_ptr<LeaderPath> make_meander_path(double speed_mps, const Eigen::Vector3d& start_m, double amplitude_m,
+                                              double period_s);
+
+/// A leader's state at tick `tick` (t = tick dt_s): its pose there and the velocity of a one-tick
+/// forward difference of its path, as its Pose sample carries it.
+AircraftState path_state(const LeaderPath& path, std::uint64_t tick, double dt_s);
 
 }  // namespace upwash::flight

@@ -29,6 +29,12 @@ std::string follower_partition(std::string_view follower_id);
 /// Partition pattern matching every follower's partition (the recorder's readers).
 inline constexpr std::string_view kAllFollowerPartitions = "upwash.follower.*";
 
+/// The partition an aircraft's Pose travels in, so that a follower reads the Pose of the aircraft
+/// it follows only (one sample a tick, not one per aircraft).
+std::string aircraft_partition(std::string_view aircraft_id);
+/// Partition pattern matching every aircraft's partition (the wake field's and recorder's readers).
+inline constexpr std::string_view kAllAircraftPartitions = "upwash.aircraft.*";
+
 /// The wake-field shard that serves follower number `follower_index` (0-based, scenario order).
 inline int shard_of(std::size_t follower_index, int shards) {
   return static_cast<int>(follower_index % static_cast<std::size_t>(shards));
@@ -51,7 +57,7 @@ struct ProcessSpec {
 };
 
 /// Every process of a run of `scenario` with `shards` wake-field shards, in start order: the
-/// recorder, wake/0 .. wake/shards-1, every esc, every uav (the leader first), the clock, which
+/// recorder, wake/0 .. wake/shards-1, every esc, every uav (the leaders first), the clock, which
 /// starts the run once it has heard from all the others.
 std::vector<ProcessSpec> process_table(const config::Scenario& scenario, int shards);
 
@@ -64,12 +70,12 @@ struct ExpectedParticipant {
 /// Everyone in the process table but the clock itself, in its order.
 std::vector<ExpectedParticipant> expected_participants(const config::Scenario& scenario, int shards);
 
-/// The aircraft of a scenario as formation members: index 0 the leader, then the followers in
-/// scenario order, the order in which the in-process run superposes their wakes.
+/// The aircraft of a scenario as formation members (config::Scenario's numbering: the leaders,
+/// then the followers, in file order), the order in which every run superposes their wakes.
 class AircraftIndex {
  public:
   explicit AircraftIndex(const config::Scenario& scenario);
-  /// Number of aircraft (leader and followers).
+  /// Number of aircraft (leaders and followers).
   [[nodiscard]] std::size_t size() const noexcept { return ids_.size(); }
   /// Member index of `id`, or -1 when it is not in the scenario.
   [[nodiscard]] int find(std::string_view id) const noexcept;
@@ -77,13 +83,16 @@ class AircraftIndex {
   [[nodiscard]] int find_follower(std::string_view id) const noexcept;
   /// The id of member `member`.
   [[nodiscard]] const std::string& id(std::size_t member) const { return ids_[member]; }
-  /// The id of follower `follower` (member follower + 1).
-  [[nodiscard]] const std::string& follower_id(std::size_t follower) const { return ids_[follower + 1]; }
+  /// The id of follower `follower`.
+  [[nodiscard]] const std::string& follower_id(std::size_t follower) const { return ids_[leaders_ + follower]; }
+  /// Number of leaders (members 0 .. leaders() - 1).
+  [[nodiscard]] std::size_t leaders() const noexcept { return leaders_; }
   /// Number of followers.
-  [[nodiscard]] std::size_t followers() const noexcept { return ids_.size() - 1; }
+  [[nodiscard]] std::size_t followers() const noexcept { return ids_.size() - leaders_; }
 
  private:
   std::vector<std::string> ids_;
+  std::size_t leaders_ = 0;
 };
 
 }  // namespace upwash::service

@@ -7,15 +7,20 @@
 #include "upwash/flight/leader_path.hpp"
 
 #include <memory>
+#include <vector>
 
 namespace upwash::sim {
 
-/// The leader's path.
+/// A leader's path.
 std::unique_ptr<flight::LeaderPath> make_leader_path(const config::LeaderSpec& leader);
+/// Every member's state at tick 0 (members numbered as config::Scenario says): a leader where its
+/// path starts, a follower at its start offset from the aircraft it follows, moving with it.
+std::vector<flight::AircraftState> initial_states(const config::Scenario& scenario);
 /// The follower's controller, started at its start offset.
 std::unique_ptr<esc::ExtremumSeeker> make_seeker(const config::FollowerSpec& follower, double dt_s);
-/// The follower aircraft (autopilot, noise stream derived from the scenario seed and its id).
-std::unique_ptr<flight::Follower> make_follower(const config::Scenario& scenario, const config::FollowerSpec& follower,
-                                                const flight::LeaderPath& path);
+/// Follower `follower` of `scenario` (autopilot, noise stream derived from the scenario seed and
+/// its id), at its start: `start` is initial_states(scenario).
+std::unique_ptr<flight::Follower> make_follower(const config::Scenario& scenario, std::size_t follower,
+                                                const std::vector<flight::AircraftState>& start);
 
 }  // namespace upwash::sim

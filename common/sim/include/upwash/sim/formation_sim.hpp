@@ -18,7 +18,7 @@ struct RunOptions {
   TallyOptions tally;               ///< what the result holds besides the sums (tracks, optima)
   std::function<void(std::uint64_t tick, std::uint64_t ticks)> progress;  ///< called every ~1 % (may be empty)
   /// Replaces the wake model as the source of each follower's true Delta C_D, given the follower's
-  /// index and its offset in the leader's body frame (e.g. a CostTable for tuning studies; Delta C_L
+  /// index and its offset in the followed aircraft's body frame (e.g. a CostTable for tuning studies; Delta C_L
   /// is then reported as 0). Empty: the wake model with superposition.
   std::function<double(std::size_t follower, const Eigen::Vector3d& relative_m)> cost_model;
 };

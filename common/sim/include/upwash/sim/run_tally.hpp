@@ -3,6 +3,7 @@
 // topics, so the in-process and the distributed summary agree to the last bit.
 #pragma once
 
+#include "upwash/aero/formation_wake.hpp"
 #include "upwash/config/scenario.hpp"
 #include "upwash/sim/metrics.hpp"
 #include "upwash/sim/optimum.hpp"
@@ -10,6 +11,7 @@
 #include <Eigen/Core>
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -21,33 +23,45 @@ inline const Eigen::Vector4d kEq30Weights{100.0, 100.0, 1.0, 1.0};
 /// How one follower did.
 struct FollowerResult {
   std::string id;
-  Optimum optimum;  ///< the optimum on its side at its x (global search)
+  Optimum optimum;  ///< its optimum on its side at its x, the others where they end (global search)
   ConvergenceMetrics metrics;
-  Eigen::Vector3d final_offset_b = Eigen::Vector3d::Zero();  ///< last offset in the leader's body frame [spans]
+  Eigen::Vector3d final_offset_b = Eigen::Vector3d::Zero();  ///< last offset from the aircraft it follows [spans]
   double drag_reduction_pct = 0.0;                           ///< mean over the last second, % of its own induced drag
   std::vector<TrackPoint> track;                             ///< every tick (kept only when asked)
   double fitness_j = 0.0;  ///< eq. (30) with kEq30Weights: sum of weighted P diag * dt
+};
+
+/// The closest two aircraft came during a run.
+struct ClosestApproach {
+  double distance_m = std::numeric_limits<double>::infinity();
+  std::uint64_t tick = 0;
+  std::string first, second;  ///< their ids, in member order
 };
 
 /// How a run went.
 struct RunResult {
   std::vector<FollowerResult> followers;
   std::uint64_t ticks = 0;
+  ClosestApproach closest;  ///< over every pair of aircraft and every tick with all poses
 };
 
 /// What a RunTally works out besides the sums.
 struct TallyOptions {
   bool keep_tracks = false;           ///< keep FollowerResult::track
-  bool find_optima = true;            ///< run the global optimum search for the metrics
+  bool find_optima = true;            ///< run the global optimum search (at the end) for the metrics
   std::vector<Optimum> known_optima;  ///< one per follower: use these instead of searching (studies)
 };
 
 /// Accumulates a run's results follower by follower and tick by tick.
 class RunTally {
  public:
-  /// One track per follower of `scenario` (which must outlive the tally). Finds the optima now
-  /// unless `options` gives them or asks for none; without optima there are no metrics.
+  /// One track per follower of `scenario` (which must outlive the tally). Without optima (none
+  /// given, none to find) there are no metrics.
   RunTally(const config::Scenario& scenario, const TallyOptions& options);
+
+  /// Every aircraft's world pose at tick `tick`, in member order: for the closest approach, and the
+  /// last ones given are the formation in which finish() finds each follower's optimum.
+  void add_poses(std::uint64_t tick, const std::vector<aero::AircraftPose>& poses);
 
   /// Follower `follower` at tick `tick`: its offset in the leader's body frame, the true Delta C_D
   /// there, the command its controller issued at this tick (the one for tick + 1) and the
@@ -55,7 +69,8 @@ class RunTally {
   void add(std::size_t follower, std::uint64_t tick, const Eigen::Vector3d& relative_m, double delta_cd_true,
            const Eigen::Vector2d& command_m, const Eigen::Vector4d& covariance);
 
-  /// The result of a run of `ticks` ticks: optimum, convergence metrics (with optima), final offset,
+  /// The result of a run of `ticks` ticks: optimum (searched now, with every other aircraft where
+  /// the last add_poses put it, or at the start without one), convergence metrics (with optima), final offset,
   /// drag reduction over the last second, fitness J, and the tracks if kept. Ends the tally.
   [[nodiscard]] RunResult finish(std::uint64_t ticks);
 
@@ -70,8 +85,11 @@ class RunTally {
   bool keep_tracks_;
   bool have_optima_;
   bool need_tracks_;  ///< for the metrics or to keep
+  bool find_optima_;
   std::vector<Follower> followers_;
   std::vector<FollowerResult> results_;
+  std::vector<aero::AircraftPose> last_poses_;
+  ClosestApproach closest_;
 };
 
 }  // namespace upwash::sim

@@ -1,0 +1,45 @@
+# a left echelon of eight: a leader and seven followers, each behind and left of the one ahead
+# Each follower flies behind the one ahead of it (`follows`), starts 1.4 b out and 0.3 b up from
+# it, and seeks its own drag minimum in the superposed wake of every aircraft ahead. Dither
+# frequencies alternate 30 and 44 rad/s down each chain, so no follower dithers like the one it follows.
+name: echelon8
+description: "a left echelon of eight: a leader and seven followers, each behind and left of the one ahead"
+clock: lockstep
+dt_s: 0.001
+duration_s: 20
+seed: 1
+leaders:
+  - id: leader
+    path: straight
+followers:
+  - id: left1
+    follows: leader
+    start: [-3b, 1.4b, 0.3b]
+    controller: nr
+  - id: left2
+    follows: left1
+    start: [-3b, 1.4b, 0.3b]
+    controller: nr
+    nr: {dither: {omega_y_rps: 44, omega_z_rps: 44}}
+  - id: left3
+    follows: left2
+    start: [-3b, 1.4b, 0.3b]
+    controller: nr
+  - id: left4
+    follows: left3
+    start: [-3b, 1.4b, 0.3b]
+    controller: nr
+    nr: {dither: {omega_y_rps: 44, omega_z_rps: 44}}
+  - id: left5
+    follows: left4
+    start: [-3b, 1.4b, 0.3b]
+    controller: nr
+  - id: left6
+    follows: left5
+    start: [-3b, 1.4b, 0.3b]
+    controller: nr
+    nr: {dither: {omega_y_rps: 44, omega_z_rps: 44}}
+  - id: left7
+    follows: left6
+    start: [-3b, 1.4b, 0.3b]
+    controller: nr

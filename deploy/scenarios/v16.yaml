@@ -1,0 +1,81 @@
+# a V of sixteen: a leader, eight followers on the left and seven on the right
+# Each follower flies behind the one ahead of it (`follows`), starts 1.4 b out and 0.3 b up from
+# it, and seeks its own drag minimum in the superposed wake of every aircraft ahead. Dither
+# frequencies alternate 30 and 44 rad/s down each chain, so no follower dithers like the one it follows.
+name: v16
+description: "a V of sixteen: a leader, eight followers on the left and seven on the right"
+clock: lockstep
+dt_s: 0.001
+duration_s: 20
+seed: 1
+leaders:
+  - id: leader
+    path: straight
+followers:
+  - id: left1
+    follows: leader
+    start: [-3b, 1.4b, 0.3b]
+    controller: nr
+  - id: left2
+    follows: left1
+    start: [-3b, 1.4b, 0.3b]
+    controller: nr
+    nr: {dither: {omega_y_rps: 44, omega_z_rps: 44}}
+  - id: left3
+    follows: left2
+    start: [-3b, 1.4b, 0.3b]
+    controller: nr
+  - id: left4
+    follows: left3
+    start: [-3b, 1.4b, 0.3b]
+    controller: nr
+    nr: {dither: {omega_y_rps: 44, omega_z_rps: 44}}
+  - id: left5
+    follows: left4
+    start: [-3b, 1.4b, 0.3b]
+    controller: nr
+  - id: left6
+    follows: left5
+    start: [-3b, 1.4b, 0.3b]
+    controller: nr
+    nr: {dither: {omega_y_rps: 44, omega_z_rps: 44}}
+  - id: left7
+    follows: left6
+    start: [-3b, 1.4b, 0.3b]
+    controller: nr
+  - id: left8
+    follows: left7
+    start: [-3b, 1.4b, 0.3b]
+    controller: nr
+    nr: {dither: {omega_y_rps: 44, omega_z_rps: 44}}
+  - id: right1
+    follows: leader
+    start: [-3b, -1.4b, 0.3b]
+    controller: nr
+  - id: right2
+    follows: right1
+    start: [-3b, -1.4b, 0.3b]
+    controller: nr
+    nr: {dither: {omega_y_rps: 44, omega_z_rps: 44}}
+  - id: right3
+    follows: right2
+    start: [-3b, -1.4b, 0.3b]
+    controller: nr
+  - id: right4
+    follows: right3
+    start: [-3b, -1.4b, 0.3b]
+    controller: nr
+    nr: {dither: {omega_y_rps: 44, omega_z_rps: 44}}
+  - id: right5
+    follows: right4
+    start: [-3b, -1.4b, 0.3b]
+    controller: nr
+  - id: right6
+    follows: right5
+    start: [-3b, -1.4b, 0.3b]
+    controller: nr
+    nr: {dither: {omega_y_rps: 44, omega_z_rps: 44}}
+  - id: right7
+    follows: right6
+    start: [-3b, -1.4b, 0.3b]
+    controller: nr

@@ -1,0 +1,50 @@
+# a V of nine: a leader and four followers on each side
+# Each follower flies behind the one ahead of it (`follows`), starts 1.4 b out and 0.3 b up from
+# it, and seeks its own drag minimum in the superposed wake of every aircraft ahead. Dither
+# frequencies alternate 30 and 44 rad/s down each chain, so no follower dithers like the one it follows.
+name: v9
+description: "a V of nine: a leader and four followers on each side"
+clock: lockstep
+dt_s: 0.001
+duration_s: 20
+seed: 1
+leaders:
+  - id: leader
+    path: straight
+followers:
+  - id: left1
+    follows: leader
+    start: [-3b, 1.4b, 0.3b]
+    controller: nr
+  - id: left2
+    follows: left1
+    start: [-3b, 1.4b, 0.3b]
+    controller: nr
+    nr: {dither: {omega_y_rps: 44, omega_z_rps: 44}}
+  - id: left3
+    follows: left2
+    start: [-3b, 1.4b, 0.3b]
+    controller: nr
+  - id: left4
+    follows: left3
+    start: [-3b, 1.4b, 0.3b]
+    controller: nr
+    nr: {dither: {omega_y_rps: 44, omega_z_rps: 44}}
+  - id: right1
+    follows: leader
+    start: [-3b, -1.4b, 0.3b]
+    controller: nr
+  - id: right2
+    follows: right1
+    start: [-3b, -1.4b, 0.3b]
+    controller: nr
+    nr: {dither: {omega_y_rps: 44, omega_z_rps: 44}}
+  - id: right3
+    follows: right2
+    start: [-3b, -1.4b, 0.3b]
+    controller: nr
+  - id: right4
+    follows: right3
+    start: [-3b, -1.4b, 0.3b]
+    controller: nr
+    nr: {dither: {omega_y_rps: 44, omega_z_rps: 44}}
