@@ -7,6 +7,7 @@
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <string>
 
 namespace upwash::study {
 namespace {
@@ -84,6 +85,17 @@ Percentiles Percentiles::of(const std::vector<double>& values) {
   return {quantile(values, 0.5), quantile(values, 0.9), quantile(values, 1.0)};
 }
 
+RunRange slice_runs(int runs, int part, int parts) {
+  if (!(parts >= 1 && part >= 1 && part <= parts))
+    throw std::invalid_argument("montecarlo: part " + std::to_string(part) + "/" + std::to_string(parts) +
+                                ": need 1 <= I <= N");
+  if (parts > runs)
+    throw std::invalid_argument("montecarlo: " + std::to_string(parts) + " parts of " + std::to_string(runs) +
+                                " runs: at most one part per run");
+  const auto bound = [&](int k) { return static_cast<int>(static_cast<std::int64_t>(k) * runs / parts); };
+  return {bound(part - 1), bound(part)};
+}
+
 std::vector<Eigen::Vector3d> monte_carlo_starts(const config::Scenario& sc, const StartRegion& region,
                                                 std::uint64_t seed, int index) {
   const double b = sc.leader.aircraft.span_m;
@@ -131,6 +143,7 @@ MonteCarloResult run_monte_carlo(const config::Scenario& scenario, const MonteCa
   const StartRegion& g = settings.region;
   if (!(g.y_abs_max_b >= g.y_abs_min_b && g.y_abs_min_b >= 0.0 && g.z_max_b >= g.z_min_b))
     throw std::invalid_argument("montecarlo: empty or negative start region");
+  const RunRange slice = slice_runs(settings.runs, settings.part, settings.parts);
   const auto start_time = std::chrono::steady_clock::now();
   // The context only depends on the followers' x, side, aircraft and envelope, which the random
   // starts keep: build it once for every run.
@@ -139,13 +152,13 @@ MonteCarloResult run_monte_carlo(const config::Scenario& scenario, const MonteCa
 
   MonteCarloResult result;
   result.optima = context.optima();
-  result.runs.resize(static_cast<std::size_t>(settings.runs));
+  result.runs.resize(static_cast<std::size_t>(slice.size()));
   const double b = scenario.leader.aircraft.span_m;
   detail::parallel_for(
       result.runs.size(), settings.threads,
       [&](std::size_t i) {
         config::Scenario sc = scenario;
-        const int index = static_cast<int>(i);
+        const int index = slice.first + static_cast<int>(i);
         const std::vector<Eigen::Vector3d> starts = monte_carlo_starts(scenario, g, settings.seed, index);
         for (std::size_t k = 0; k < sc.followers.size(); ++k) sc.followers[k].start_m = starts[k];
         sc.seed = splitmix64(settings.seed ^ splitmix64(static_cast<std::uint64_t>(index)));
@@ -168,7 +181,7 @@ MonteCarloResult run_monte_carlo(const config::Scenario& scenario, const MonteCa
         }
       },
       [&](std::size_t done) {
-        if (settings.progress) settings.progress(static_cast<int>(done), settings.runs);
+        if (settings.progress) settings.progress(static_cast<int>(done), slice.size());
       });
   result.summary = summarise(result.runs);
   result.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_time).count();

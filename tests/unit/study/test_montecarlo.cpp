@@ -134,3 +134,49 @@ TEST(MonteCarlo, RefusesATableWhenOneFollowerFliesInAnothersWake) {
   EXPECT_THROW(study::run_monte_carlo(sc, quick_settings(1)), std::invalid_argument);
   EXPECT_THROW(study::run_monte_carlo(sc, quick_settings(0)), std::invalid_argument);
 }
+
+TEST(MonteCarlo, SlicesCoverEveryRunOnceInContiguousBlocks) {
+  for (int runs = 1; runs <= 40; ++runs)
+    for (int parts = 1; parts <= runs; ++parts) {
+      int next = 0;
+      for (int part = 1; part <= parts; ++part) {
+        const study::RunRange r = study::slice_runs(runs, part, parts);
+        EXPECT_EQ(r.first, next) << runs << " runs, part " << part << "/" << parts;
+        EXPECT_GE(r.size(), runs / parts);
+        EXPECT_LE(r.size(), runs / parts + 1);
+        next = r.end;
+      }
+      EXPECT_EQ(next, runs);
+    }
+  EXPECT_EQ(study::slice_runs(10000, 7, 7).end, 10000);
+  EXPECT_THROW(study::slice_runs(7, 0, 3), std::invalid_argument);
+  EXPECT_THROW(study::slice_runs(7, 4, 3), std::invalid_argument);
+  EXPECT_THROW(study::slice_runs(7, 1, 0), std::invalid_argument);
+  EXPECT_THROW(study::slice_runs(7, 1, 8), std::invalid_argument) << "a part without runs";
+}
+
+TEST(MonteCarlo, ASliceFliesTheSameRunsAsTheWholeStudy) {
+  config::Scenario sc = paper_3uav();
+  sc.duration_s = 1.0;
+  study::MonteCarloSettings s = quick_settings(7);
+  const study::MonteCarloResult whole = study::run_monte_carlo(sc, s);
+  std::vector<study::MonteCarloRun> merged;
+  s.parts = 3;
+  for (s.part = 1; s.part <= 3; ++s.part) {
+    int progress_total = 0;
+    s.progress = [&](int, int total) { progress_total = total; };
+    const study::MonteCarloResult slice = study::run_monte_carlo(sc, s);
+    EXPECT_EQ(progress_total, study::slice_runs(7, s.part, 3).size());
+    merged.insert(merged.end(), slice.runs.begin(), slice.runs.end());
+  }
+  ASSERT_EQ(merged.size(), whole.runs.size());
+  for (std::size_t i = 0; i < merged.size(); ++i) {
+    EXPECT_EQ(merged[i].index, whole.runs[i].index);
+    for (std::size_t k = 0; k < merged[i].followers.size(); ++k) {
+      EXPECT_EQ(merged[i].followers[k].start_b, whole.runs[i].followers[k].start_b);
+      EXPECT_EQ(merged[i].followers[k].final_b, whole.runs[i].followers[k].final_b);
+      EXPECT_EQ(merged[i].followers[k].final_error_b, whole.runs[i].followers[k].final_error_b);
+    }
+  }
+  EXPECT_EQ(study::summarise(merged).final_error_b.p90, whole.summary.final_error_b.p90);
+}

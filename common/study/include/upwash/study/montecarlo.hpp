@@ -12,8 +12,13 @@
 // A run with any violating tick counts once in envelope_violations.
 //
 // Reproducible: run i draws its starts from a stream seeded by (seed, i) and flies with scenario
-// seed mixed from (seed, i), so a result depends on neither the thread count nor the order runs
-// finish in.
+// seed mixed from (seed, i), so a result depends on neither the thread count, nor the order runs
+// finish in, nor which slice of the study ran it.
+//
+// Slices (`upwash-lab montecarlo --part I/N`): slice I of N (1-based) holds a contiguous block of
+// run indices, the blocks in order of I, their sizes differing by at most one (slice_runs). Every
+// run flies the scenario's whole duration, so equal counts are equal work, and a contiguous block
+// keeps a slice's files a piece of the whole study's files (runs.csv rows in run order).
 #pragma once
 
 #include "upwash/config/scenario.hpp"
@@ -34,9 +39,23 @@ struct StartRegion {
   double z_min_b = -0.2, z_max_b = 0.9;
 };
 
+/// The run indices [first, end) of one slice of a study.
+struct RunRange {
+  int first = 0, end = 0;
+  /// Number of runs in the slice.
+  [[nodiscard]] int size() const { return end - first; }
+};
+
+/// Slice `part` of `parts` (1-based) of a study of `runs` runs: runs [floor((part-1) runs / parts),
+/// floor(part runs / parts)). The slices 1..parts cover 0..runs-1 exactly once, none empty.
+/// Throws std::invalid_argument unless 1 <= part <= parts <= runs.
+RunRange slice_runs(int runs, int part, int parts);
+
 /// How a Monte Carlo study is run.
 struct MonteCarloSettings {
-  int runs = 100;
+  int runs = 100;  ///< of the whole study
+  int part = 1;    ///< run only slice `part` of `parts` (slice_runs); 1 of 1: every run
+  int parts = 1;
   std::uint64_t seed = 1;
   int threads = 0;  ///< 0 = all cores
   StartRegion region;
@@ -89,9 +108,9 @@ struct MonteCarloSummary {
   Percentiles final_error_b;    ///< distance from the optimum at the end, over all follower-runs [spans]
 };
 
-/// A whole study.
+/// A whole study, or one slice of it.
 struct MonteCarloResult {
-  std::vector<MonteCarloRun> runs;
+  std::vector<MonteCarloRun> runs;  ///< the slice's runs, in index order
   std::vector<sim::Optimum> optima;  ///< per follower
   MonteCarloSummary summary;
   double wall_s = 0.0;
@@ -105,11 +124,11 @@ std::vector<Eigen::Vector3d> monte_carlo_starts(const config::Scenario& scenario
 /// its minimum separation; 0 if it is inside.
 double envelope_excess_m(const esc::EnvelopeLimits& envelope, const Eigen::Vector3d& relative_m);
 
-/// Runs the study: settings.runs closed-loop runs of `scenario` with random starts. Throws
-/// std::invalid_argument on bad settings (runs < 1, an empty region).
+/// Runs the study, or its slice settings.part of settings.parts: closed-loop runs of `scenario` with
+/// random starts. Throws std::invalid_argument on bad settings (runs < 1, an empty region, a bad slice).
 MonteCarloResult run_monte_carlo(const config::Scenario& scenario, const MonteCarloSettings& settings);
 
-/// The summary of a list of runs.
+/// The summary of a list of runs (of one call, or the runs of every slice merged: the same figures).
 MonteCarloSummary summarise(const std::vector<MonteCarloRun>& runs);
 
 }  // namespace upwash::study
