@@ -1,17 +1,18 @@
 // upwash-lab montecarlo: the paper's Fig. 12 study. Closed-loop NR-ESC runs of a formation from
 // random initial positions of its followers (region and checks: common/study/include/upwash/study/montecarlo.hpp).
 #include "lab.hpp"
+#include "montecarlo_study.hpp"
 #include "tuned_option.hpp"
 
 #include "upwash/config/scenario.hpp"
 #include "upwash/program/paths.hpp"
 #include "upwash/study/montecarlo.hpp"
 
-#include <nlohmann/json.hpp>
-
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <tuple>
+#include <utility>
 
 namespace upwash::lab {
 namespace {
@@ -28,63 +29,17 @@ struct Options {
   bool json = false;
   std::string out_dir;
   bool no_plot = false;
+  std::string part;       ///< "I/N", or empty: the whole study
+  std::string part_file;  ///< where a part's result goes (default: default_part_file)
 };
 
-/// Keep one path point every this many ticks in --out (0.1 s at 1 kHz): enough for Fig. 12.
-constexpr int kPathEveryTicks = 100;
-
-nlohmann::json percentiles_json(const study::Percentiles& p) {
-  return {{"p50", p.p50}, {"p90", p.p90}, {"max", p.max}};
-}
-
-nlohmann::json summary_json(const config::Scenario& sc, const Options& o, const study::MonteCarloResult& r) {
-  const study::MonteCarloSummary& s = r.summary;
-  const double b = sc.leader.aircraft.span_m;
-  nlohmann::json followers = nlohmann::json::array();
-  for (std::size_t i = 0; i < sc.followers.size(); ++i)
-    followers.push_back({{"id", sc.followers[i].id},
-                         {"x_b", sc.followers[i].start_m.x() / b},
-                         {"optimum_b", {r.optima[i].y_m / b, r.optima[i].z_m / b}}});
-  return {{"scenario", sc.name},
-          {"runs", s.runs},
-          {"converged", s.converged},
-          {"envelope_violations", s.envelope_violations},
-          {"follower_runs", s.follower_runs},
-          {"followers_converged", s.followers_converged},
-          {"t_converge_s", percentiles_json(s.t_converge_s)},
-          {"final_error_b", percentiles_json(s.final_error_b)},
-          {"region_b", {{"y_abs", o.y_range_b}, {"z", o.z_range_b}}},
-          {"seed", o.seed},
-          {"cost_model", o.cost_model},
-          {"followers", followers},
-          {"wall_s", r.wall_s}};
-}
-
-void write_out(const std::filesystem::path& dir, const nlohmann::json& summary, const study::MonteCarloResult& r,
-               double dt_s) {
-  std::filesystem::create_directories(dir);
-  std::FILE* runs = std::fopen((dir / "runs.csv").c_str(), "w");
-  std::FILE* paths = std::fopen((dir / "paths.csv").c_str(), "w");
-  if (!runs || !paths) throw std::runtime_error(dir.string() + ": cannot be written");
-  std::fprintf(runs,
-               "run,follower,start_y_b,start_z_b,converged,t_converge_s,final_y_b,final_z_b,final_error_b,"
-               "drag_reduction_pct,envelope_violation_ticks\n");
-  std::fprintf(paths, "run,follower,t_s,y_b,z_b\n");
-  for (const study::MonteCarloRun& run : r.runs)
-    for (const study::MonteCarloFollower& f : run.followers) {
-      std::fprintf(runs, "%d,%s,%.6f,%.6f,%d,%.4f,%.6f,%.6f,%.6f,%.3f,%llu\n", run.index, f.id.c_str(), f.start_b.x(),
-                   f.start_b.y(), f.converged ? 1 : 0, f.t_converge_s, f.final_b.x(), f.final_b.y(), f.final_error_b,
-                   f.drag_reduction_pct, static_cast<unsigned long long>(f.envelope_violation_ticks));
-      for (std::size_t k = 0; k < f.path_b.size(); ++k)
-        std::fprintf(paths, "%d,%s,%.3f,%.6f,%.6f\n", run.index, f.id.c_str(),
-                     static_cast<double>(k * kPathEveryTicks) * dt_s, f.path_b[k].x(), f.path_b[k].y());
-    }
-  std::fclose(runs);
-  std::fclose(paths);
-  std::FILE* jf = std::fopen((dir / "montecarlo.json").c_str(), "w");
-  if (!jf) throw std::runtime_error(dir.string() + ": cannot be written");
-  std::fprintf(jf, "%s\n", summary.dump(2).c_str());
-  std::fclose(jf);
+/// I and N of `--part I/N` (1 <= I <= N). Throws std::invalid_argument.
+std::pair<int, int> parse_part(const std::string& text) {
+  int part = 0, parts = 0;
+  char tail = 0;
+  if (std::sscanf(text.c_str(), "%d/%d%c", &part, &parts, &tail) != 2 || part < 1 || part > parts)
+    throw std::invalid_argument("--part: expected I/N with 1 <= I <= N (e.g. 3/7), not '" + text + "'");
+  return {part, parts};
 }
 
 int run(const Options& o) {
@@ -99,6 +54,12 @@ int run(const Options& o) {
   s.threads = o.threads;
   s.region = {o.y_range_b[0], o.y_range_b[1], o.z_range_b[0], o.z_range_b[1]};
   s.source = study::parse_cost_source(o.cost_model);
+  if (!o.part.empty()) std::tie(s.part, s.parts) = parse_part(o.part);
+  if (!o.part_file.empty() && o.part.empty()) throw std::invalid_argument("--part-file needs --part I/N");
+  const std::string part_path = o.part_file.empty() ? default_part_file(s.part, s.parts) : o.part_file;
+  const std::filesystem::path part_dir = std::filesystem::absolute(part_path).parent_path();
+  if (!o.part.empty() && !std::filesystem::is_directory(part_dir))
+    throw std::invalid_argument(part_path + ": cannot be written (no folder " + part_dir.string() + ")");
   s.path_every_ticks = o.out_dir.empty() ? 0 : kPathEveryTicks;
   const double b = sc.leader.aircraft.span_m;
   // Every start the region can draw must be a legal start: inside each follower's envelope box.
@@ -114,43 +75,17 @@ int run(const Options& o) {
   Progress progress("montecarlo");
   s.progress = [&](int done, int total) { progress.update(static_cast<double>(done) / total); };
   const study::MonteCarloResult result = study::run_monte_carlo(sc, s);
-  const nlohmann::json summary = summary_json(sc, o, result);
-  if (!o.out_dir.empty()) {
-    nlohmann::json full = summary;
-    full["per_run"] = nlohmann::json::array();
-    for (const study::MonteCarloRun& run : result.runs)
-      for (const study::MonteCarloFollower& f : run.followers)
-        full["per_run"].push_back({{"run", run.index},
-                                   {"follower", f.id},
-                                   {"start_b", {f.start_b.x(), f.start_b.y()}},
-                                   {"converged", f.converged},
-                                   {"t_converge_s", f.t_converge_s},
-                                   {"final_error_b", f.final_error_b},
-                                   {"envelope_violation_ticks", f.envelope_violation_ticks}});
-    write_out(o.out_dir, full, result, sc.dt_s);
-    if (!o.no_plot) run_plot("plot_montecarlo.py", {o.out_dir});
+  StudyRuns runs{study_description(sc, o.tuned_path, s, result.optima),
+                 s.part,
+                 s.parts,
+                 result.runs,
+                 s.path_every_ticks > 0,
+                 result.wall_s};
+  if (!o.part.empty()) {
+    save_part(part_path, runs);
+    std::fprintf(stderr, "montecarlo: part %d/%d written to %s\n", s.part, s.parts, part_path.c_str());
   }
-  if (o.json) {
-    std::printf("%s\n", summary.dump().c_str());
-    return 0;
-  }
-  const study::MonteCarloSummary& m = result.summary;
-  std::printf("montecarlo %s: %d runs, seed %llu, cost model %s\n", sc.name.c_str(), m.runs,
-              static_cast<unsigned long long>(o.seed), o.cost_model.c_str());
-  std::printf(
-      "  starts: |y| uniform in [%.2f, %.2f] b, z uniform in [%.2f, %.2f] b, on each follower's side, at its x\n",
-      o.y_range_b[0], o.y_range_b[1], o.z_range_b[0], o.z_range_b[1]);
-  for (std::size_t i = 0; i < sc.followers.size(); ++i)
-    std::printf("  %-12s x = %.2f b, optimum (%.4f b, %.4f b)\n", sc.followers[i].id.c_str(),
-                sc.followers[i].start_m.x() / b, result.optima[i].y_m / b, result.optima[i].z_m / b);
-  std::printf("converged: %d of %d runs (%d of %d follower runs)\n", m.converged, m.runs, m.followers_converged,
-              m.follower_runs);
-  std::printf("t_converge [s]: p50 %.2f, p90 %.2f, max %.2f\n", m.t_converge_s.p50, m.t_converge_s.p90,
-              m.t_converge_s.max);
-  std::printf("final distance from the optimum [b]: p50 %.4f, p90 %.4f, max %.4f\n", m.final_error_b.p50,
-              m.final_error_b.p90, m.final_error_b.max);
-  std::printf("envelope violations: %d runs\n", m.envelope_violations);
-  std::printf("wall %.1f s (%.1f runs / s)\n", result.wall_s, m.runs / result.wall_s);
+  report(runs, {o.json, o.out_dir, o.no_plot});
   return 0;
 }
 
@@ -175,6 +110,12 @@ void add_montecarlo_command(CLI::App& app, int& exit_code) {
   cmd->add_flag("--json", o->json, "print one JSON object instead of the summary");
   cmd->add_option("--out", o->out_dir, "write runs.csv, paths.csv, montecarlo.json and fig12.png here");
   cmd->add_flag("--no-plot", o->no_plot, "with --out: skip the figure");
+  cmd->add_option("--part", o->part,
+                  "run only slice I of N (1-based, a contiguous block of runs) and write its partial result for "
+                  "`upwash-lab merge`");
+  cmd->add_option("--part-file", o->part_file,
+                  "with --part: the partial result's file (default "
+                  "montecarlo-part-I-of-N.json)");
   cmd->callback([o, &exit_code] { exit_code = run(*o); });
 }
 

@@ -11,7 +11,7 @@ check() {  # check NAME COMMAND...: passes when COMMAND succeeds
   if "$@"; then passed=$((passed + 1)); else failed=$((failed + 1)); echo "FAIL: $name"; fi
 }
 
-for sub in "" wake map sim compare tune montecarlo figures; do
+for sub in "" wake map sim compare tune montecarlo merge figures; do
   check "--help $sub" bash -c "'$lab' $sub --help | grep -qi usage"
 done
 
@@ -107,6 +107,53 @@ assert set(('p50','p90','max'))<=set(j['t_converge_s']) and 0<j['t_converge_s'][
 for f in runs.csv paths.csv montecarlo.json; do check "montecarlo out has $f" test -s "$tmp/mc/$f"; done
 "$lab" montecarlo --runs 1 --y-range 0.1 3 >/dev/null 2>"$tmp/err"; rc=$?
 check "montecarlo region outside the envelope refused" bash -c "test $rc -ne 0 && grep -q 'outside the envelope' '$tmp/err'"
+
+# montecarlo --part I/N, then merge: for N = 1, 3 and 7 the same JSON and files as one call, byte for
+# byte once wall_s is removed (merge adds up the parts' wall times).
+printf 'name: mc6s\nduration_s: 6\nfollowers:\n  - start: [-3b, 2.4b, 0.6b]\n  - start: [-3b, -2.6b, 0.7b]\n' \
+  > "$tmp/mc6s.yaml"
+mc=("$lab" montecarlo --scenario "$tmp/mc6s.yaml" --runs 14 --no-plot)  # and --seed 3
+no_wall() { sed -E 's/"wall_s": ?[^,}]*//' "$1"; }
+"${mc[@]}" --seed 3 --json --out "$tmp/mc_one" > "$tmp/mc_one.json"
+for n in 1 3 7; do
+  mkdir -p "$tmp/parts$n"
+  for i in $(seq "$n"); do
+    "${mc[@]}" --seed 3 --part "$i/$n" --part-file "$tmp/parts$n/$i.json" --out "$tmp/parts$n/out$i" > /dev/null 2>&1
+  done
+  # any order: the files newest first
+  mapfile -t files < <(ls -t "$tmp/parts$n"/*.json)
+  "$lab" merge "${files[@]}" --json --out "$tmp/merged$n" --no-plot > "$tmp/merged$n.json"
+  check "merge of $n parts: json" cmp -s <(no_wall "$tmp/mc_one.json") <(no_wall "$tmp/merged$n.json")
+  check "merge of $n parts: montecarlo.json" \
+    cmp -s <(no_wall "$tmp/mc_one/montecarlo.json") <(no_wall "$tmp/merged$n/montecarlo.json")
+  for f in runs.csv paths.csv; do check "merge of $n parts: $f" cmp -s "$tmp/mc_one/$f" "$tmp/merged$n/$f"; done
+done
+check "merge: json has the study's figures" /usr/bin/python3 -c "
+import json; j=json.load(open('$tmp/merged7.json'))
+assert j['runs']==14 and j['follower_runs']==28 and 0<j['converged']<14 and 'part' not in j, j"
+check "parts are contiguous slices of runs.csv" cmp -s "$tmp/mc_one/runs.csv" \
+  <(head -1 "$tmp/mc_one/runs.csv"; for i in 1 2 3; do tail -n +2 "$tmp/parts3/out$i/runs.csv"; done)
+refused() {  # refused NAME FILE_IN_MESSAGE MESSAGE PARTS...: merge fails with one line naming the file
+  local name="$1" file="$2" msg="$3"; shift 3
+  local out rc
+  out="$("$lab" merge "$@" 2>"$tmp/err")"; rc=$?
+  check "merge refuses $name" bash -c "test $rc -ne 0 && test -z '$out' && test \$(wc -l < '$tmp/err') -eq 1 &&
+    grep -qF -- '$file' '$tmp/err' && grep -qF -- '$msg' '$tmp/err'"
+}
+p3="$tmp/parts3"
+refused "a missing part" "montecarlo-part-2-of-3.json" "part 2/3 is missing" "$p3/1.json" "$p3/3.json"
+"${mc[@]}" --seed 4 --part 2/3 --part-file "$tmp/seed4.json" > /dev/null 2>&1
+check "a part without --out" test -s "$tmp/seed4.json"
+refused "a part of another seed" "$tmp/seed4.json" "another study" "$p3/1.json" "$tmp/seed4.json" "$p3/3.json"
+refused "a duplicated part" "$p3/2.json" "again" "$p3/1.json" "$p3/2.json" "$p3/2.json" "$p3/3.json"
+refused "parts of two splits" "$tmp/parts7/2.json" "split two ways" "$p3/1.json" "$tmp/parts7/2.json"
+sed 's/"converged":true/"converged":false/' "$p3/2.json" > "$tmp/damaged.json"
+refused "a damaged part" "$tmp/damaged.json" "damaged" "$p3/1.json" "$tmp/damaged.json" "$p3/3.json"
+head -c 500 "$p3/2.json" > "$tmp/cut.json"
+refused "a cut-off part" "$tmp/cut.json" "damaged" "$p3/1.json" "$tmp/cut.json" "$p3/3.json"
+refused "--out without the parts' paths" "$tmp/seed4.json" "no paths" --out "$tmp/never3" "$tmp/seed4.json"
+"${mc[@]}" --seed 3 --part 4/3 >/dev/null 2>"$tmp/err"; rc=$?
+check "montecarlo refuses --part 4/3" bash -c "test $rc -ne 0 && grep -q -- '--part' '$tmp/err'"
 
 echo "$passed passed, $failed failed"
 [ "$failed" -eq 0 ]

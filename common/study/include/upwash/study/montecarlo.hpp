@@ -110,7 +110,7 @@ struct MonteCarloSummary {
 
 /// A whole study, or one slice of it.
 struct MonteCarloResult {
-  std::vector<MonteCarloRun> runs;  ///< the slice's runs, in index order
+  std::vector<MonteCarloRun> runs;   ///< the slice's runs, in index order
   std::vector<sim::Optimum> optima;  ///< per follower
   MonteCarloSummary summary;
   double wall_s = 0.0;
