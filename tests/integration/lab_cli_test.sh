@@ -133,6 +133,18 @@ import json; j=json.load(open('$tmp/merged7.json'))
 assert j['runs']==14 and j['follower_runs']==28 and 0<j['converged']<14 and 'part' not in j, j"
 check "parts are contiguous slices of runs.csv" cmp -s "$tmp/mc_one/runs.csv" \
   <(head -1 "$tmp/mc_one/runs.csv"; for i in 1 2 3; do tail -n +2 "$tmp/parts3/out$i/runs.csv"; done)
+# deploy/slurm/montecarlo.sbatch as the tasks of `sbatch --array=1-3` run it (Slurm's variables set here).
+for i in 1 2 3; do
+  (cd "$tmp" && SLURM_ARRAY_TASK_ID=$i SLURM_ARRAY_TASK_COUNT=3 SLURM_ARRAY_TASK_MIN=1 SLURM_ARRAY_TASK_MAX=3 \
+    SLURM_CPUS_PER_TASK=2 UPWASH_LAB="$lab" PARTS_DIR=slurm PART_FILES=1 \
+    "$src/deploy/slurm/montecarlo.sbatch" --scenario "$tmp/mc6s.yaml" --runs 14 --seed 3 > /dev/null 2>&1)
+done
+"$lab" merge "$tmp"/slurm/*.json --json --out "$tmp/merged_slurm" --no-plot > "$tmp/merged_slurm.json"
+check "sbatch array: json" cmp -s <(no_wall "$tmp/mc_one.json") <(no_wall "$tmp/merged_slurm.json")
+check "sbatch array: paths.csv" cmp -s "$tmp/mc_one/paths.csv" "$tmp/merged_slurm/paths.csv"
+(SLURM_ARRAY_TASK_ID=3 SLURM_ARRAY_TASK_COUNT=2 SLURM_ARRAY_TASK_MIN=1 SLURM_ARRAY_TASK_MAX=3 UPWASH_LAB=false \
+  "$src/deploy/slurm/montecarlo.sbatch" 2> "$tmp/err"); rc=$?
+check "sbatch refuses a stepped array" bash -c "test $rc -eq 2 && grep -q 'without a step' '$tmp/err'"
 refused() {  # refused NAME FILE_IN_MESSAGE MESSAGE PARTS...: merge fails with one line naming the file
   local name="$1" file="$2" msg="$3"; shift 3
   local out rc
