@@ -135,9 +135,9 @@ check "parts are contiguous slices of runs.csv" cmp -s "$tmp/mc_one/runs.csv" \
   <(head -1 "$tmp/mc_one/runs.csv"; for i in 1 2 3; do tail -n +2 "$tmp/parts3/out$i/runs.csv"; done)
 # deploy/slurm/montecarlo.sbatch as the tasks of `sbatch --array=1-3` run it (Slurm's variables set here).
 for i in 1 2 3; do
-  (cd "$tmp" && SLURM_ARRAY_TASK_ID=$i SLURM_ARRAY_TASK_COUNT=3 SLURM_ARRAY_TASK_MIN=1 SLURM_ARRAY_TASK_MAX=3 \
-    SLURM_CPUS_PER_TASK=2 UPWASH_LAB="$lab" PARTS_DIR=slurm PART_FILES=1 \
-    "$src/deploy/slurm/montecarlo.sbatch" --scenario "$tmp/mc6s.yaml" --runs 14 --seed 3 > /dev/null 2>&1)
+  SLURM_ARRAY_TASK_ID=$i SLURM_ARRAY_TASK_COUNT=3 SLURM_ARRAY_TASK_MIN=1 SLURM_ARRAY_TASK_MAX=3 \
+    SLURM_CPUS_PER_TASK=2 UPWASH_LAB="$lab" PARTS_DIR="$tmp/slurm" PART_FILES=1 \
+    "$src/deploy/slurm/montecarlo.sbatch" --scenario "$tmp/mc6s.yaml" --runs 14 --seed 3 > /dev/null 2>&1
 done
 "$lab" merge "$tmp"/slurm/*.json --json --out "$tmp/merged_slurm" --no-plot > "$tmp/merged_slurm.json"
 check "sbatch array: json" cmp -s <(no_wall "$tmp/mc_one.json") <(no_wall "$tmp/merged_slurm.json")
