@@ -213,9 +213,14 @@ void save_part(const std::string& path, const StudyRuns& part) {
   nlohmann::json j = {{"format", kPartFormat},       {"part", {part.part, part.parts}}, {"study", part.description},
                       {"has_paths", part.has_paths}, {"runs", std::move(runs)},         {"wall_s", part.wall_s}};
   j["checksum"] = checksum_of(j);
-  std::ofstream out(path);
-  out << j.dump() << "\n";
-  if (!out) throw std::runtime_error(path + ": cannot be written");
+  // Written beside, then renamed: a task stopped halfway (a preempted cluster job) leaves no part file.
+  const std::string partial_path = path + ".partial";
+  {
+    std::ofstream out(partial_path);
+    out << j.dump() << "\n";
+    if (!out) throw std::runtime_error(path + ": cannot be written");
+  }
+  std::filesystem::rename(partial_path, path);
 }
 
 StudyRuns load_part(const std::string& path) {

@@ -48,7 +48,8 @@ struct StudyRuns {
 
 /// The partial-result file `montecarlo --part I/N` writes when not told where.
 std::string default_part_file(int part, int parts);
-/// Writes `part` as a partial-result file at `path`. Throws std::runtime_error if it cannot be written.
+/// Writes `part` as a partial-result file at `path` (whole or not at all: written beside, then
+/// renamed). Throws std::runtime_error if it cannot be written.
 void save_part(const std::string& path, const StudyRuns& part);
 /// Reads a partial-result file. Throws std::runtime_error "PATH: REASON" (one line) for a file that
 /// cannot be read, is not a partial result, or is damaged.
