@@ -1,4 +1,5 @@
 #include "launcher.hpp"
+#include "profile.hpp"
 
 #include "upwash/dds/participant.hpp"
 #include "upwash/service/names.hpp"
@@ -198,21 +199,6 @@ LaunchOptions resolve_options(const LaunchOptions& given) {
   return o;
 }
 
-/// Sets the vendor's profile variable that every child inherits: the loopback-only profile
-/// unless the user chose one (DDS-NOTES: default discovery multicasts on every interface).
-void select_dds_profile(const std::string& profile) {
-  const std::string variable(dds::vendor_profile_variable());
-  if (profile == "none") {
-    unsetenv(variable.c_str());
-  } else if (!profile.empty()) {
-    setenv(variable.c_str(), dds::vendor_profile_value(std::filesystem::absolute(profile).string()).c_str(), 1);
-  } else if (std::getenv(variable.c_str()) == nullptr) {
-    const std::filesystem::path shipped =
-        program::data_path("dds/" + std::string(dds::vendor_name()) + "-loopback.xml");
-    setenv(variable.c_str(), dds::vendor_profile_value(shipped.string()).c_str(), 1);
-  }
-}
-
 /// Refuses a --late or --fault for a process the run does not have, and a program not built.
 void check_plan(const std::vector<ChildProcess>& children, const LaunchOptions& o) {
   auto find = [&](const std::string& name) {
@@ -338,7 +324,7 @@ std::vector<ChildProcess> plan_processes(const config::Scenario& sc, const Launc
 int run_launch(const LaunchOptions& given) {
   const config::Scenario sc = config::load_scenario(given.scenario_path);  // refuse a bad file before starting anything
   const LaunchOptions o = resolve_options(given);
-  select_dds_profile(o.profile);
+  select_dds_profile(o.profile, program::data_dir());
   std::vector<ChildProcess> children = plan_processes(sc, o);
   check_plan(children, o);
   std::fprintf(stderr, "[launch] %s: %zu processes on DDS domain %d (%s), run folder %s\n", sc.name.c_str(),

@@ -13,8 +13,8 @@ if(UPWASH_BUILD_DDS)
   upwash_target_defaults(upwash-dds-bench-peer)
 
   add_executable(upwash-dds-bench bench.cpp)
-  target_link_libraries(upwash-dds-bench PRIVATE upwash_dds_bench_support upwash::service CLI11::CLI11
-                                                 nlohmann_json::nlohmann_json)
+  target_link_libraries(upwash-dds-bench PRIVATE upwash_dds_bench_support upwash::service upwash::launch_profile
+                                                 CLI11::CLI11 nlohmann_json::nlohmann_json)
   add_dependencies(upwash-dds-bench upwash-launch-siblings)  # it starts the programs beside upwash-launch
   target_compile_definitions(upwash-dds-bench PRIVATE
     UPWASH_BENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

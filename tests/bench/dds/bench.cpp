@@ -24,9 +24,11 @@
 
 #include "peer_protocol.hpp"
 #include "process.hpp"
+#include "profile.hpp"
 #include "timing.hpp"
 #include "upwash/config/scenario.hpp"
 #include "upwash/dds/participant.hpp"
+#include "upwash/program/paths.hpp"
 #include "upwash/service/names.hpp"
 
 namespace {
@@ -437,10 +439,10 @@ json measure_lockstep(Context& ctx) {
   return result;
 }
 
-/// The vendor profile every process gets: the environment's variable, or the vendor defaults.
+/// The vendor profile every process gets (launch::select_dds_profile set it), or the vendor defaults.
 std::string profile_in_use() {
   const char* value = std::getenv(std::string(dds::vendor_profile_variable()).c_str());
-  return value != nullptr ? value : "vendor defaults (inside a private network namespace)";
+  return value != nullptr ? value : "vendor defaults (--profile none, inside a private network namespace)";
 }
 
 bool selected(const Options& o, const std::string& name) {
@@ -638,8 +640,9 @@ int main(int argc, char** argv) {
   app.add_option("--wake", o.wake, "upwash-wake executable (default: BIN_DIR/services/wake_field/upwash-wake)");
   app.add_option("--peer", o.peer, "upwash-dds-bench-peer executable")->capture_default_str();
   app.add_option("--profile", o.profile,
-                 "vendor XML profile for every process (default: the environment's, else vendor defaults)")
-      ->check(CLI::ExistingFile);
+                 "vendor XML profile for every process, chosen as upwash-launch --profile does (default: the "
+                 "environment's, else the shipped deploy/dds/<vendor>-loopback.xml; 'none': vendor defaults)")
+      ->check(CLI::ExistingFile | CLI::IsMember({"none"}));
   app.add_option("--resend-ms", o.resend_ms, "clients resend an unanswered request after this long")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
@@ -669,9 +672,12 @@ int main(int argc, char** argv) {
                  "tests/bench/dds/run-dds-bench BUILD_DIR (or tests/netns-run)\n");
     return 2;
   }
-  if (!o.profile.empty()) {
-    const std::string variable(upwash::dds::vendor_profile_variable());
-    setenv(variable.c_str(), upwash::dds::vendor_profile_value(fs::absolute(o.profile).string()).c_str(), 1);
+  try {
+    // As upwash-launch does, with the data folder of the programs the bench starts.
+    upwash::launch::select_dds_profile(o.profile, upwash::program::data_dir(fs::path(o.bin_dir) / "services" / "launch"));
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "upwash-dds-bench: %s\n", e.what());
+    return 2;
   }
   install_stop_handlers();
   try {
