@@ -19,7 +19,7 @@ endfunction()
 
 set(unit_dirs params aero esc flight config sim study optim program)
 if(UPWASH_BUILD_DDS)
-  list(APPEND unit_dirs dds service)
+  list(APPEND unit_dirs dds service launch)
 endif()
 foreach(dir ${unit_dirs})
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
