@@ -217,10 +217,13 @@ void check_plan(const std::vector<ChildProcess>& children, const LaunchOptions& 
                                ": not found (not built with UPWASH_BUILD_DDS, or an incomplete installation?)");
 }
 
-/// How long the run may take: the user's --timeout, else from the scenario's length.
+/// How long the run may take: the user's --timeout, else from the scenario's length. Lockstep
+/// allows 600 / N ticks/s with N aircraft (200 with the paper's three; the cost of a tick grows
+/// about linearly with the aircraft on a loaded 2-core machine), plus a minute for discovery.
 double run_timeout_s(const config::Scenario& sc, const LaunchOptions& o) {
   if (o.timeout_s > 0) return o.timeout_s;
-  return sc.clock == config::ClockMode::Wall ? sc.duration_s + 60.0 : 60.0 + static_cast<double>(sc.ticks()) / 200.0;
+  if (sc.clock == config::ClockMode::Wall) return sc.duration_s + 60.0;
+  return 60.0 + static_cast<double>(sc.ticks()) * static_cast<double>(sc.members()) / 600.0;
 }
 
 /// Starts every child whose delay has passed; the clock's stdout goes to `clock_stdout`.

@@ -14,4 +14,17 @@ if(UPWASH_BUILD_DDS)
                      ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR} ${case} ${domain})
     set_tests_properties(distributed_${case} PROPERTIES LABELS "dds;integration" TIMEOUT 400 RUN_SERIAL TRUE)
   endforeach()
+  # The shipped formations; the 16-aircraft one is `slow` and not `dds`, so tests/run runs it for the
+  # first (default) vendor only.
+  foreach(formation v5 echelon8 two-formations v9 v16)
+    math(EXPR domain "${domain} + 1")
+    set(labels "dds;integration")
+    if(formation STREQUAL "v16")
+      set(labels "slow;integration")
+    endif()
+    add_test(NAME distributed_formation-${formation}
+             COMMAND ${PROJECT_SOURCE_DIR}/tests/netns-run ${CMAKE_CURRENT_SOURCE_DIR}/distributed_run_test.sh
+                     ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR} formation-${formation} ${domain})
+    set_tests_properties(distributed_formation-${formation} PROPERTIES LABELS "${labels}" TIMEOUT 600 RUN_SERIAL TRUE)
+  endforeach()
 endif()

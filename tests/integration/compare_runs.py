@@ -1,44 +1,44 @@
 #!/usr/bin/env python3
-"""Compare the poses.csv of two run folders tick by tick.
+"""Compare two run folders byte for byte: poses.csv, drag_samples.csv, esc_commands.csv and esc_state.csv.
 
-usage: compare_runs.py RUN_A RUN_B [--tol METRES]
-Exit 0 when both hold the same (tick, id) rows and every x, y, z agrees within the tolerance.
+usage: compare_runs.py RUN_A RUN_B
+Exit 0 when every one of those files is byte-identical in both folders (every column of every row,
+as written with %.17g); otherwise names the first file and line that differ. "Bit-identical" in
+upwash means exactly this, not positions within a tolerance.
 """
-import csv
 import sys
 
+FILES = ["poses.csv", "drag_samples.csv", "esc_commands.csv", "esc_state.csv"]
 
-def load(run_dir):
-    rows = {}
-    with open(f"{run_dir}/poses.csv") as f:
-        reader = csv.DictReader(f)
-        if reader.fieldnames[:6] != ["tick", "t", "id", "x", "y", "z"]:
-            sys.exit(f"{run_dir}/poses.csv: header {reader.fieldnames} does not start tick,t,id,x,y,z")
-        for r in reader:
-            rows[(int(r["tick"]), r["id"])] = (float(r["x"]), float(r["y"]), float(r["z"]))
-    return rows
+
+def first_difference(path_a, path_b):
+    with open(path_a, "rb") as fa, open(path_b, "rb") as fb:
+        line = 0
+        while True:
+            la, lb = fa.readline(), fb.readline()
+            line += 1
+            if la != lb:
+                return line, la.decode(errors="replace").rstrip(), lb.decode(errors="replace").rstrip()
+            if not la:
+                return None
 
 
 def main(argv):
-    tol = 1e-9
-    if "--tol" in argv:
-        i = argv.index("--tol")
-        tol = float(argv[i + 1])
-        del argv[i : i + 2]
     if len(argv) != 2:
         sys.exit(__doc__)
-    a, b = load(argv[0]), load(argv[1])
-    if a.keys() != b.keys():
-        only_a, only_b = sorted(a.keys() - b.keys())[:3], sorted(b.keys() - a.keys())[:3]
-        sys.exit(f"different rows: {len(a)} vs {len(b)}; only in first {only_a}, only in second {only_b}")
-    worst, where = 0.0, None
-    for key, pa in a.items():
-        d = max(abs(x - y) for x, y in zip(pa, b[key]))
-        if d > worst:
-            worst, where = d, key
-    print(f"{len(a)} poses compared, largest difference {worst:.3g} m at {where}")
-    if worst > tol:
-        sys.exit(f"difference {worst:.3g} m exceeds {tol:g} m")
+    rows = 0
+    for name in FILES:
+        a, b = f"{argv[0]}/{name}", f"{argv[1]}/{name}"
+        try:
+            diff = first_difference(a, b)
+        except OSError as e:
+            sys.exit(f"{e.filename}: {e.strerror}")
+        if diff:
+            line, la, lb = diff
+            sys.exit(f"{name} differs at line {line}:\n  {argv[0]}: {la or '(end of file)'}\n  {argv[1]}: {lb or '(end of file)'}")
+        with open(a, "rb") as f:
+            rows += sum(1 for _ in f) - 1
+    print(f"{', '.join(FILES)}: byte-identical ({rows} rows)")
 
 
 if __name__ == "__main__":

@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
-# Multi-process runs of the paper scenario, as upwash-launch starts them. Runs inside
-# tests/netns-run (a private network namespace with only lo), on its own DDS domain.
+# Multi-process runs, as upwash-launch starts them: the paper scenario, and the shipped formations.
+# Runs inside tests/netns-run (a private network namespace with only lo), on its own DDS domain.
 # usage: distributed_run_test.sh BUILD_DIR SOURCE_DIR CASE DOMAIN
 #   CASE: same-as-in-process | reverse-and-late | two-shards | wall-clock | invalid-data | process-dies
+#         | formation-NAME (deploy/scenarios/NAME.yaml, e.g. formation-v5)
 set -uo pipefail
 build="$1"; src="$2"; case_name="$3"; domain="$4"
 lab="$build/services/lab/upwash-lab"
@@ -14,10 +15,10 @@ check() {  # check NAME COMMAND...: passes when COMMAND succeeds
   if "$@"; then passed=$((passed + 1)); else failed=$((failed + 1)); echo "FAIL: $name"; fi
 }
 finish() { echo "$passed passed, $failed failed"; [ "$failed" -eq 0 ]; exit; }
-# scenario DURATION_S CLOCK [DT_S]: the 3-UAV paper scenario, shortened where the case allows.
+# scenario DURATION_S CLOCK [DT_S [NAME]]: a shipped scenario (paper-3uav), shortened where the case allows.
 scenario() {
   sed -e "s/^duration_s: .*/duration_s: $1/" -e "s/^clock: .*/clock: $2/" -e "s/^dt_s: .*/dt_s: ${3:-0.001}/" \
-    "$src/deploy/scenarios/paper-3uav.yaml" > "$tmp/scenario.yaml"
+    "$src/deploy/scenarios/${4:-paper-3uav}.yaml" > "$tmp/scenario.yaml"
 }
 launch_run() {  # launch_run OUT [launcher flags...]: exit code of upwash-launch
   local out="$1"; shift
@@ -28,14 +29,14 @@ converged() {  # converged RUN_DIR: every follower in summary.json converged
 import json,sys; s=json.load(open('$1/summary.json'))
 f=s['followers']; assert len(f)==2 and all(v['converged'] for v in f.values()), f" 
 }
-same_as_lab() {  # same_as_lab RUN_DIR: poses.csv equals the in-process run's to 1e-9 m
+same_as_lab() {  # same_as_lab RUN_DIR: poses, samples, commands and ESC states byte-identical to the in-process run's
   [ -d "$tmp/lab" ] || "$lab" sim --scenario "$tmp/scenario.yaml" --out "$tmp/lab" --no-plot > /dev/null
-  /usr/bin/python3 "$src/tests/integration/compare_runs.py" "$tmp/lab" "$1" --tol 1e-9
+  /usr/bin/python3 "$src/tests/integration/compare_runs.py" "$tmp/lab" "$1"
 }
 same_summary_as_lab() {  # same_summary_as_lab RUN_DIR: summary.json's followers equal the in-process run's
   /usr/bin/python3 -c "
-import json; a=json.load(open('$tmp/lab/summary.json'))['followers']; b=json.load(open('$1/summary.json'))['followers']
-assert a == b, (a, b)"
+import json; a=json.load(open('$tmp/lab/summary.json')); b=json.load(open('$1/summary.json'))
+for key in ('followers', 'closest_approach'): assert a[key] == b[key], (key, a[key], b[key])"
 }
 
 case "$case_name" in
@@ -99,6 +100,24 @@ assert len(shards)==2 and set().union(*shards.values())=={'0','1'} and all(len(s
     check "launch names the process" grep -q "uav/follower1" "$tmp/run.stderr"
     # The regex cannot match its own pgrep command line ('[' follows 'upwash-' there).
     check "nothing left running" bash -c "! pgrep -f 'upwash-[a-z]* .*--domain $domain( |\$)' > /dev/null"
+    ;;
+  formation-*)
+    # A shipped formation, every aircraft its own process, two wake shards; 4 s keeps the 16-aircraft
+    # case near a minute (its ticks are the slowest). The closest approach is checked in both runs.
+    name="${case_name#formation-}"
+    scenario 4 lockstep 0.001 "$name"
+    aircraft=$(/usr/bin/python3 -c "
+import re; t=open('$tmp/scenario.yaml').read(); print(len(re.findall(r'^  - id:', t, re.M)))")
+    launch_run "$tmp/run" --shards 2; rc=$?
+    check "$name: launch exits 0" test "$rc" -eq 0
+    check "$name: byte-identical to the in-process run" same_as_lab "$tmp/run"
+    check "$name: same summary" same_summary_as_lab "$tmp/run"
+    check "$name: one uav process per aircraft ($aircraft)" /usr/bin/python3 -c "
+import json; s=json.load(open('$tmp/run/summary.json'))
+uav=[p for p in s['processes'] if p['name'].startswith('uav/')]; assert len(uav)==$aircraft, len(uav)"
+    check "$name: every pair kept its minimum separation" /usr/bin/python3 -c "
+import json; c=json.load(open('$tmp/run/summary.json'))['closest_approach']
+assert c['distance_m'] >= 9.144, c"
     ;;
   *) echo "unknown case $case_name"; exit 2 ;;
 esac

@@ -2,6 +2,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <cmath>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -122,6 +123,10 @@ void write_summary(const std::filesystem::path& dir, const std::string& vendor,
         {"fitness_j", f.fitness_j},
     };
   }
+  const ClosestApproach& c = result.closest;
+  j["closest_approach"] = {{"distance_m", std::isfinite(c.distance_m) ? nlohmann::json(c.distance_m) : nlohmann::json()},
+                           {"tick", c.tick},
+                           {"between", {c.first, c.second}}};
   std::ofstream out(dir / "summary.json");
   if (!out) throw std::runtime_error((dir / "summary.json").string() + ": cannot be written");
   out << j.dump(2) << "\n";
