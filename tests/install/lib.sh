@@ -81,7 +81,7 @@ import json; j=json.load(open('$work/mc.json')); assert j['scenario']=='paper-3u
   local rc=$?
   check "upwash-launch exits 0" test "$rc" -eq 0
   [ "$rc" -eq 0 ] || cat "$work/run.stderr" "$work"/run/logs/*.log 2>/dev/null | tail -20
-  check "upwash-launch: poses equal the in-process run" /usr/bin/python3 "$work/compare_runs.py" "$work/lab-short" "$work/run" --tol 1e-9
+  check "upwash-launch: byte-identical to the in-process run" /usr/bin/python3 "$work/compare_runs.py" "$work/lab-short" "$work/run"
   check "upwash-launch: 8 processes, all exit 0" /usr/bin/python3 -c "
 import json; s=json.load(open('$work/run/summary.json')); p=s['processes']
 assert s['vendor']=='$vendor' and len(p)==8 and all(x['exit_code']==0 for x in p), s"
