@@ -22,10 +22,9 @@ Eigen::Matrix3d body_to_world_rotation(const AircraftPose& pose, double alpha_ra
   return heading_to_world(pose.yaw_rad) * body_to_wind_rotation(alpha_rad);
 }
 
-// The frame the wake model works in (wind axes, or body axes with Axes::Body) -> world frame.
-Eigen::Matrix3d model_to_world_rotation(const WakeModel& model, const FormationMember& member) {
-  return body_to_world_rotation(member.pose, member.params.alpha_rad) *
-         model.body_to_model_rotation(member.params).transpose();
+// The frame the wake model works in (wind axes, or body axes with Axes::Body) -> the member's heading frame.
+Eigen::Matrix3d model_to_heading_rotation(const WakeModel& model, const AircraftParams& params) {
+  return body_to_wind_rotation(params.alpha_rad) * model.body_to_model_rotation(params).transpose();
 }
 
 }  // namespace
@@ -40,28 +39,26 @@ Eigen::Vector3d body_to_world(const AircraftPose& pose, double alpha_rad, const 
 
 InducedCoefficients formation_coefficients(const WakeModel& model, const std::vector<FormationMember>& others,
                                            const FormationMember& follower) {
-  // Which members the follower is behind: along each member's wind x (its heading in level flight).
-  std::vector<const FormationMember*> ahead;
-  for (const FormationMember& member : others) {
-    const Eigen::Vector3d offset_heading =
-        heading_to_world(member.pose.yaw_rad).transpose() * (follower.pose.position_m - member.pose.position_m);
-    if (offset_heading.x() <= -kMinStreamwiseGap_m) ahead.push_back(&member);
-  }
-  // Delta alpha uses the upwash along the follower's own model-frame z (world z in wind axes).
-  const Eigen::Vector3d follower_up_world = model_to_world_rotation(model, follower) * Eigen::Vector3d::UnitZ();
-  const Eigen::Vector3d follower_span_axis_world = heading_to_world(follower.pose.yaw_rad) * Eigen::Vector3d::UnitY();
-
+  // Per member ahead, everything is carried into its model frame once: the follower's midpoint, its span
+  // axis (station i at midpoint + offset_i * axis) and its own model-frame z, along which Delta alpha takes
+  // the upwash (world z in wind axes). Rotations between the two heading frames go by the yaw difference,
+  // so that a follower on the same heading has its span axis exactly along the member's y and shares
+  // one set of per-line constants between its stations.
+  const Eigen::Vector3d follower_up_heading = model_to_heading_rotation(model, follower.params) * Eigen::Vector3d::UnitZ();
   double sum_vz_mps = 0.0;
-  for (int i = 0; i < model.options().stations; ++i) {
-    const Eigen::Vector3d station_world_m =
-        follower.pose.position_m + model.station_offset_m(follower.params, i) * follower_span_axis_world;
-    Eigen::Vector3d velocity_world_mps = Eigen::Vector3d::Zero();
-    for (const FormationMember* member : ahead) {
-      const Eigen::Vector3d p_body_m = world_to_body(member->pose, member->params.alpha_rad, station_world_m);
-      const Eigen::Vector3d v_model_mps = model.velocity_body(member->params, p_body_m);
-      velocity_world_mps += model_to_world_rotation(model, *member) * v_model_mps;
+  for (const FormationMember& member : others) {
+    // Which members the follower is behind: along each member's wind x (its heading in level flight).
+    const Eigen::Vector3d offset_heading_m =
+        heading_to_world(member.pose.yaw_rad).transpose() * (follower.pose.position_m - member.pose.position_m);
+    if (offset_heading_m.x() <= -kMinStreamwiseGap_m) {
+      const Eigen::Matrix3d heading_to_model = model_to_heading_rotation(model, member.params).transpose();
+      const Eigen::Matrix3d follower_to_member_heading =
+          heading_to_world(follower.pose.yaw_rad - member.pose.yaw_rad);
+      sum_vz_mps += model.station_velocity_sum(
+          member.params, follower.params, heading_to_model * offset_heading_m,
+          heading_to_model * (follower_to_member_heading * Eigen::Vector3d::UnitY()),
+          heading_to_model * (follower_to_member_heading * follower_up_heading));
     }
-    sum_vz_mps += velocity_world_mps.dot(follower_up_world);
   }
   return model.coefficients_from_mean_upwash(follower.params, sum_vz_mps / model.options().stations);
 }

@@ -27,8 +27,10 @@ constexpr std::array<params::Word<WakeOptions::ClaUnit>, 2> kClaUnitWords{
 params::Row<WakeOptions> quadrature_nodes_row() {
   params::Row<WakeOptions> r =
       R::integer("quadrature_nodes", &WakeOptions::quadrature_nodes, 0, INT_MAX,
-                 "Gauss-Legendre nodes per integral far from the bound vortex: 0 = the accuracy-checked default (" +
-                     std::to_string(WakeOptions::kDefaultQuadratureNodes) + "), else an even count");
+                 "Gauss-Legendre nodes per integral beyond 0.5 b from the bound vortex (doubled each time the distance "
+                 "halves closer in): 0 = the accuracy-checked default (" +
+                     std::to_string(WakeOptions::kDefaultQuadratureBands.front().nodes) + " to " +
+                     std::to_string(WakeOptions::kDefaultQuadratureNodes) + " by distance), else an even count");
   r.range = "0, or even in [2, " + std::to_string(WakeOptions::kMaxQuadratureNodes) + "]";
   r.check = [](const WakeOptions& o) {
     const int q = o.quadrature_nodes;

@@ -73,6 +73,62 @@ TEST(FormationWake, SingleLeaderEqualsFollowerCoefficients) {
   }
 }
 
+// Yaw rotation (heading frame -> world), written out.
+Eigen::Matrix3d yaw_rotation(double yaw_rad) {
+  const double c = std::cos(yaw_rad), s = std::sin(yaw_rad);
+  Eigen::Matrix3d r;
+  r << c, -s, 0.0, s, c, 0.0, 0.0, 0.0, 1.0;
+  return r;
+}
+
+// Eq. (4) for `follower` the long way round: every station carried into the world frame, from there into
+// each member's body frame, its velocity back into the world, projected on the follower's own model z.
+InducedCoefficients per_station_reference(const WakeModel& model, const std::vector<FormationMember>& others,
+                                          const FormationMember& follower) {
+  auto model_to_world = [&](const FormationMember& m) -> Eigen::Matrix3d {
+    return yaw_rotation(m.pose.yaw_rad) * upwash::aero::body_to_wind_rotation(m.params.alpha_rad) *
+           model.body_to_model_rotation(m.params).transpose();
+  };
+  const Eigen::Vector3d up_world = model_to_world(follower) * Eigen::Vector3d::UnitZ();
+  const Eigen::Vector3d span_world = yaw_rotation(follower.pose.yaw_rad) * Eigen::Vector3d::UnitY();
+  double sum_vz = 0.0;
+  for (double offset_m : model.station_offsets_m(follower.params)) {
+    const Eigen::Vector3d station = follower.pose.position_m + offset_m * span_world;
+    for (const FormationMember& m : others) {
+      const Eigen::Vector3d ahead =
+          yaw_rotation(m.pose.yaw_rad).transpose() * (follower.pose.position_m - m.pose.position_m);
+      if (ahead.x() > -upwash::aero::kMinStreamwiseGap_m) continue;
+      const Eigen::Vector3d p_body = upwash::aero::world_to_body(m.pose, m.params.alpha_rad, station);
+      sum_vz += (model_to_world(m) * model.velocity_body(m.params, p_body)).dot(up_world);
+    }
+  }
+  return model.coefficients_from_mean_upwash(follower.params, sum_vz / model.options().stations);
+}
+
+TEST(FormationWake, EqualsThePerStationSumAtAnyHeadings) {
+  // The per-pair geometry (midpoint, span axis and up axis carried into each member's frame once) against
+  // carrying every station separately, with headings that differ (span axis off the member's y: every
+  // station its own line) and with body axes (the up axis then has a y part in a yawed member's frame).
+  for (const auto axes : {WakeOptions::Axes::Wind, WakeOptions::Axes::Body}) {
+    WakeOptions options;
+    options.axes = axes;
+    const WakeModel model(options);
+    FormationMember lead = member_at({0.0, 0.0, 0.0}, 0.05);
+    FormationMember wing = member_at({-2.5, -1.0, 0.1}, -0.03);
+    wing.params.alpha_rad = 0.06;
+    wing.params.span_m = 0.8 * kSpan;
+    for (const double yaw : {0.0, 0.05, 0.2, -0.4}) {
+      const FormationMember last = member_at({-5.5, 0.4, 0.15}, yaw);
+      const InducedCoefficients expected = per_station_reference(model, {lead, wing}, last);
+      const InducedCoefficients actual = upwash::aero::formation_coefficients(model, {lead, wing}, last);
+      const double own = last.params.own_induced_drag();
+      EXPECT_NEAR(actual.delta_cd, expected.delta_cd, 1e-12 * own) << "yaw " << yaw;
+      expect_relative_near(actual.delta_cl, expected.delta_cl, 1e-12);
+      EXPECT_GT(std::abs(actual.delta_cd), 0.05 * own);  // a real signal, not two zeros
+    }
+  }
+}
+
 TEST(FormationWake, InvariantUnderYawOfTheWholeFormation) {
   const WakeModel model;
   const FormationMember leader = member_at({0.0, 0.0, 0.0});

@@ -339,13 +339,30 @@ TEST(WakeModel, LiftSlopeUnitConverts) {
   EXPECT_NEAR(a, r, 1e-6 * std::abs(a));
 }
 
-TEST(WakeModel, RefinesOnlyNearTheBoundVortex) {
+TEST(WakeModel, NodesFollowTheDistanceFromTheBoundVortex) {
   const WakeModel model;
   const AircraftParams wing;
   const double b = wing.span_m;
-  EXPECT_EQ(model.quadrature_nodes_at(wing, -3.0 * b, 0.0), WakeOptions::kDefaultQuadratureNodes);
+  // The default bands, farthest first: fewer nodes farther out, by distance, not direction.
+  for (const WakeOptions::QuadratureBand& band : WakeOptions::kDefaultQuadratureBands) {
+    const double rho_m = band.min_distance_b * (1.0 + 1e-12) * b;  // inside the band despite rounding
+    EXPECT_EQ(model.quadrature_nodes_at(wing, -rho_m, 0.0), band.nodes);
+    EXPECT_EQ(model.quadrature_nodes_at(wing, 0.0, rho_m), band.nodes);
+  }
+  EXPECT_EQ(model.quadrature_nodes_at(wing, -3.0 * b, 0.0), 12);
+  EXPECT_EQ(model.quadrature_nodes_at(wing, -0.99 * b, 0.0), WakeOptions::kDefaultQuadratureNodes);
   EXPECT_EQ(model.quadrature_nodes_at(wing, -0.5 * b, 0.0), WakeOptions::kDefaultQuadratureNodes);
+  // Closer than 0.5 b the count doubles each time the distance halves.
+  EXPECT_EQ(model.quadrature_nodes_at(wing, -0.49 * b, 0.0), 2 * WakeOptions::kDefaultQuadratureNodes);
   EXPECT_EQ(model.quadrature_nodes_at(wing, -0.2 * b, 0.0), 4 * WakeOptions::kDefaultQuadratureNodes);
+  // An explicit count holds at every distance beyond 0.5 b; so does the default of the literal reading.
+  WakeOptions fixed;
+  fixed.quadrature_nodes = 24;
+  EXPECT_EQ(WakeModel(fixed).quadrature_nodes_at(wing, -8.0 * b, 0.0), 24);
+  EXPECT_EQ(WakeModel(fixed).quadrature_nodes_at(wing, -0.2 * b, 0.0), 96);
+  WakeOptions literal;
+  literal.strength = WakeOptions::Strength::LiteralGamma;
+  EXPECT_EQ(WakeModel(literal).quadrature_nodes_at(wing, -8.0 * b, 0.0), WakeOptions::kDefaultQuadratureNodes);
 }
 
 TEST(WakeModel, ParamsHelpers) {

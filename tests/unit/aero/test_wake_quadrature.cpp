@@ -5,7 +5,9 @@
 // Error measure: for each point, max over the three components |V_fast - V_ref| divided by
 // max(|V_ref(p)|, 0.01 U), U = kappa mu Gamma0 / b (11.0 m/s with the section 5.1 values): relative to the
 // local velocity magnitude wherever the wake is not nearly zero. Required: <= 1e-9.
-// Delta C_D: |dCD_fast - dCD_ref| <= 1e-9 * C_L^2 / (pi e0 AR) (the follower's own induced drag).
+// Delta C_D: |dCD_fast - dCD_ref| <= 1e-9 * C_L^2 / (pi e0 AR) (the follower's own induced drag, the scale
+// the savings are quoted in), and <= 1e-9 |dCD_ref| wherever |dCD_ref| >= 0.01 of it (relative to the value
+// itself, except near the zero crossings between downwash and upwash, where that ratio means nothing).
 #include "upwash/aero/wake_model.hpp"
 
 #include <boost/math/quadrature/tanh_sinh.hpp>
@@ -155,10 +157,42 @@ std::vector<double> grid_y_b() {
 
 TEST(WakeQuadrature, MatchesAdaptiveReferenceBehindLeader) {
   const GridError e = compare_on_grid(WakeOptions{}, kGridX_b, grid_y_b(), kGridZ_b);
-  std::printf("default rule (%d nodes): worst relative error %.2e at (%.3f, %.3f, %.3f) b; worst |dV|/U %.2e\n",
-              WakeOptions::kDefaultQuadratureNodes, e.worst_relative, e.worst_point_b.x(), e.worst_point_b.y(),
+  std::printf("default rule: worst relative error %.2e at (%.3f, %.3f, %.3f) b; worst |dV|/U %.2e\n", e.worst_relative, e.worst_point_b.x(), e.worst_point_b.y(),
               e.worst_point_b.z(), e.worst_absolute_u);
   EXPECT_LE(e.worst_relative, 1e-9);
+}
+
+TEST(WakeQuadrature, EveryBandOfTheDefaultRuleMatches) {
+  // Each band at its near edge (its worst distance), all round the bound vortex (ahead, behind, above,
+  // below), y from -4b to 4b with the tip-vortex cores: the band's node count is what is tested.
+  const WakeOptions options;
+  const WakeModel model(options);
+  const AircraftParams leader;
+  const AdaptiveWakeReference reference(options, leader);
+  const double b = leader.span_m;
+  const double u_scale = options.kappa * options.mu * leader.root_circulation_m2ps() / b;
+  std::vector<double> ys;
+  for (int i = -40; i <= 40; ++i) ys.push_back(0.1 * i);
+  for (double tip : {-0.5, 0.5}) {
+    for (double offset : {-0.01, -0.003, 0.003, 0.01}) ys.push_back(tip + offset);
+  }
+  for (const WakeOptions::QuadratureBand& band : WakeOptions::kDefaultQuadratureBands) {
+    const double rho_b = band.min_distance_b * (1.0 + 1e-12);  // inside the band despite rounding
+    double worst = 0.0;
+    for (int degrees = -180; degrees < 180; degrees += 15) {
+      const double angle = degrees * kPi / 180.0;
+      const double x = rho_b * std::cos(angle) * b, z = rho_b * std::sin(angle) * b;
+      ASSERT_EQ(model.quadrature_nodes_at(leader, x, z), band.nodes) << rho_b << " b, " << degrees << " deg";
+      for (double y : ys) {
+        const Eigen::Vector3d p(x, y * b, z);
+        const Eigen::Vector3d slow = reference.velocity_wind(p);
+        const double error = (model.velocity_wind(leader, p) - slow).cwiseAbs().maxCoeff();
+        worst = std::max(worst, error / std::max(slow.norm(), 0.01 * u_scale));
+      }
+    }
+    std::printf("band %.1f b (%d nodes): worst relative error %.2e\n", rho_b, band.nodes, worst);
+    EXPECT_LE(worst, 1e-9) << "band from " << rho_b << " b";
+  }
 }
 
 TEST(WakeQuadrature, TooFewNodesAreDetected) {
@@ -198,6 +232,8 @@ TEST(WakeQuadrature, OtherCoreRadiiStayAccurate) {
 }
 
 TEST(WakeQuadrature, DeltaCdMatchesReference) {
+  // Points of every band and of the refined near field, the follower's stations across the leader's tip
+  // vortices (y = 0, +-1b put a station on a core), and the optimum region (x = -3b, y ~ +-1b, z ~ 0.2b).
   const WakeOptions options;
   const WakeModel model(options);
   const AircraftParams leader, follower;
@@ -206,10 +242,11 @@ TEST(WakeQuadrature, DeltaCdMatchesReference) {
   const double cla_per_rad = 0.0489 * 180.0 / kPi;
   const double own_cd = follower.lift_coefficient * follower.lift_coefficient /
                         (kPi * follower.oswald * follower.span_m * follower.span_m / follower.area_m2);
-  double worst = 0.0;
-  for (double x : {-1.0, -3.0, -5.0}) {
-    for (double y : {0.0, 0.5, 0.85, 1.0, 1.5, 2.5}) {
-      for (double z : {0.0, 0.01, 0.1, 0.5}) {
+  double worst_own = 0.0, worst_value = 0.0;
+  int compared_to_value = 0;
+  for (double x : {-0.3, -0.75, -1.2, -1.7, -2.5, -3.0, -4.5, -8.0}) {
+    for (double y : {-1.0, -0.95, 0.0, 0.5, 0.85, 0.95, 1.0, 1.05, 1.5, 2.5}) {
+      for (double z : {-0.2, 0.0, 0.01, 0.1, 0.2, 0.236, 0.3, 0.5}) {
         // Eqs. (4), (5) from the reference upwash at 21 stations spread tip to tip over the follower's span.
         double sum_dcl = 0.0;
         for (int i = 0; i < 21; ++i) {
@@ -224,13 +261,20 @@ TEST(WakeQuadrature, DeltaCdMatchesReference) {
         // The model takes the position in the leader's body frame.
         const Eigen::Vector3d p_body =
             upwash::aero::body_to_wind_rotation(leader.alpha_rad).transpose() * Eigen::Vector3d(x * b, y * b, z * b);
-        const double dcd_fast = model.follower_coefficients(leader, follower, p_body).delta_cd;
-        worst = std::max(worst, std::abs(dcd_fast - dcd_ref) / own_cd);
+        const double error = std::abs(model.follower_coefficients(leader, follower, p_body).delta_cd - dcd_ref);
+        worst_own = std::max(worst_own, error / own_cd);
+        if (std::abs(dcd_ref) >= 0.01 * own_cd) {
+          worst_value = std::max(worst_value, error / std::abs(dcd_ref));
+          ++compared_to_value;
+        }
       }
     }
   }
-  std::printf("Delta C_D: worst |error| / own induced drag %.2e\n", worst);
-  EXPECT_LE(worst, 1e-9);
+  std::printf("Delta C_D: worst |error| / own induced drag %.2e; worst |error| / |Delta C_D| %.2e (%d points)\n",
+              worst_own, worst_value, compared_to_value);
+  EXPECT_LE(worst_own, 1e-9);
+  EXPECT_LE(worst_value, 1e-9);
+  EXPECT_GT(compared_to_value, 400);  // most points are not near a zero crossing
 }
 
 }  // namespace

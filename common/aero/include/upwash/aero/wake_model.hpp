@@ -10,6 +10,7 @@
 #include "upwash/params/table.hpp"
 
 #include <Eigen/Core>
+#include <array>
 #include <memory>
 #include <string>
 #include <vector>
@@ -43,14 +44,26 @@ struct WakeOptions {
   };  ///< N stations from tip to tip inclusive, or at N equal-segment midpoints
   enum class ClaUnit { PerDegree, PerRadian };
 
-  /// Gauss-Legendre nodes per integral used when quadrature_nodes == 0, for points at least half a
-  /// generator span (0.5 b) from the bound-vortex line (closer, the count doubles each time that
-  /// distance halves). With the core-radius pole subtracted analytically (see wake_model.cpp), the
-  /// worst velocity error on x in [-10b, -0.5b], |y| <= 3b, |z| <= b, tip region included, relative to
-  /// max(|V|, 0.01 kappa mu Gamma0 / b), measured against adaptive quadrature
-  /// (tests/unit/aero/test_wake_quadrature.cpp), is 8.7e-8 with 12 nodes, 1.0e-9 with 16,
-  /// 1.0e-11 with 20, 1.1e-13 with 24. 20 meets the required 1e-9 with a factor 100 to spare.
-  static constexpr int kDefaultQuadratureNodes = 20;
+  /// One band of the default quadrature rule: `nodes` Gauss-Legendre nodes per integral for points at least
+  /// `min_distance_b` generator spans from the bound-vortex line (distance sqrt(x^2 + z^2) in wind axes).
+  struct QuadratureBand {
+    double min_distance_b;
+    int nodes;
+  };
+  /// The default rule (quadrature_nodes == 0, strength=trailing), farthest band first, one rule over the
+  /// whole theta range; closer than the last band (0.5 b), a rule on each half of it with twice the last
+  /// band's nodes, doubled again each time the distance halves. The integrands are smooth on the scale of
+  /// that distance, so farther points need fewer nodes. With the core-radius pole subtracted analytically
+  /// (see wake_model.cpp), the worst velocity error of each band, at its near edge, all round the bound
+  /// vortex, |y| <= 4b, tip cores included, relative to max(|V|, 0.01 kappa mu Gamma0 / b), measured against
+  /// adaptive quadrature (tests/unit/aero/test_wake_quadrature.cpp, which prints them), is 3.7e-11 (4 b),
+  /// 3.6e-11 (2 b), 5.8e-12 (1.5 b), 1.2e-11 (1 b), 6.5e-11 (0.5 b): the required 1e-9 with a factor 15 to
+  /// spare; two nodes fewer in any band cost at least a factor 8. The literal reading (strength=literal)
+  /// keeps kDefaultQuadratureNodes, split at theta = 0, at every distance beyond 0.5 b.
+  static constexpr std::array<QuadratureBand, 5> kDefaultQuadratureBands{
+      {{4.0, 10}, {2.0, 12}, {1.5, 14}, {1.0, 16}, {0.5, 22}}};
+  /// Nodes of the default rule's nearest band (0.5 b to 1 b from the bound vortex).
+  static constexpr int kDefaultQuadratureNodes = kDefaultQuadratureBands.back().nodes;
   /// Largest quadrature_nodes accepted by set()/validate().
   static constexpr int kMaxQuadratureNodes = 4096;
 
@@ -65,7 +78,7 @@ struct WakeOptions {
   ClaUnit lift_slope_unit = ClaUnit::PerDegree;
   int stations = 21;             ///< N statistical points on the follower's quarter-chord line
   double follower_span_b = 1.0;  ///< station line length in follower spans (1 = its own span)
-  int quadrature_nodes = 0;      ///< Gauss-Legendre nodes per integral; 0 = the accuracy-checked default
+  int quadrature_nodes = 0;      ///< Gauss-Legendre nodes per integral beyond 0.5 b; 0 = kDefaultQuadratureBands
 
   /// Set one option by name, e.g. set("core_radius_b", "0.1"), set("strength", "literal").
   /// Throws std::invalid_argument naming the option and the reason on an unknown name or bad value.
@@ -78,7 +91,8 @@ struct WakeOptions {
   void validate() const;
   /// C_Lalpha converted to per radian [1/rad].
   double lift_slope_per_rad() const;
-  /// The node count actually used far from the bound vortex (quadrature_nodes or the default).
+  /// The node count used 0.5 b to 1 b from the bound vortex (quadrature_nodes or the default's), the base of
+  /// the refinement closer in.
   int base_quadrature_nodes() const { return quadrature_nodes > 0 ? quadrature_nodes : kDefaultQuadratureNodes; }
 };
 
@@ -137,8 +151,17 @@ class WakeModel {
   InducedCoefficients follower_coefficients(const AircraftParams& leader, const AircraftParams& follower,
                                             const Eigen::Vector3d& p_rel_body_m) const;
 
+  /// Sum over the follower's stations of the velocity [m/s] induced by `generator`, projected on the unit
+  /// vector `direction_model`, station i at midpoint_model_m + station_offset_m(follower, i) * span_axis_model.
+  /// Points and directions in the generator's model frame (wind axes, or body axes with Axes::Body). The
+  /// work of one generator-follower pair in eq. (4); a follower flying parallel (span axis along model y)
+  /// shares one set of per-line constants between its stations.
+  double station_velocity_sum(const AircraftParams& generator, const AircraftParams& follower,
+                              const Eigen::Vector3d& midpoint_model_m, const Eigen::Vector3d& span_axis_model,
+                              const Eigen::Vector3d& direction_model) const;
+
   /// Total Gauss-Legendre nodes used for a point at (x, z) in wind axes [m] behind/ahead of the
-  /// generator (the rule refines near the bound vortex).
+  /// generator (the rule depends on the distance from the bound vortex).
   int quadrature_nodes_at(const AircraftParams& generator, double x_wind_m, double z_wind_m) const;
 
   struct QuadratureLevel;  // one mirrored Gauss-Legendre rule on theta (defined in wake_model.cpp)
@@ -146,12 +169,21 @@ class WakeModel {
  private:
   struct StationLine;  // per-call constants of points sharing wind-axis x and z
   StationLine station_line(const AircraftParams& generator, double x_wind_m, double z_wind_m) const;
+  // The velocity at wind-axis y on `line`; without kLateral, V_Y is left 0 (it alone costs work per node).
+  template <bool kLateral>
   Eigen::Vector3d line_velocity(const StationLine& line, double y_wind_m) const;
+  // station_velocity_sum() with or without the V_Y work.
+  template <bool kLateral>
+  double station_sum(const AircraftParams& generator, const AircraftParams& follower,
+                     const Eigen::Vector3d& midpoint_model_m, const Eigen::Vector3d& span_axis_model,
+                     const Eigen::Vector3d& direction_model) const;
 
   WakeOptions options_;
-  // Rules on theta in [-pi/2, pi/2], level l has base_quadrature_nodes() * 2^l nodes; shared so that
-  // copies of a model are cheap.
+  // Rules on theta in [-pi/2, pi/2], farthest band first (each knows the distance it starts at); shared so
+  // that copies of a model are cheap.
   std::shared_ptr<const std::vector<QuadratureLevel>> levels_;
+  // Station i's offset from the follower's midpoint in station-line lengths (station_offset_m()).
+  std::shared_ptr<const std::vector<double>> station_fractions_;
 };
 
 }  // namespace upwash::aero
