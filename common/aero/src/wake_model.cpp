@@ -25,7 +25,7 @@
 // point near Y = 0 has its singularity next to theta = 0 and the nodes of the halves crowd there.
 //
 // Cost: per node one sqrt and one division, two nodes per SSE2 instruction; the divider is the
-// bottleneck, so per station only two more square roots and three divisions, the rest being per line.
+// bottleneck, so per station only two more square roots and two divisions, the rest being per line.
 // V_Z alone (eq. (4)) needs no lateral trailing sum, and a follower flying parallel shares one line's
 // constants between all its stations (station_velocity_sum).
 #include "upwash/aero/wake_model.hpp"

@@ -1,4 +1,5 @@
 // Wake-model hot paths. Run: upwash-bench --benchmark_repetitions=3 --benchmark_report_aggregates_only=true
+#include "upwash/aero/formation_wake.hpp"
 #include "upwash/aero/wake_model.hpp"
 
 #include <benchmark/benchmark.h>
@@ -38,6 +39,24 @@ void BM_DeltaCD(benchmark::State& state) {
   state.SetItemsProcessed(static_cast<int64_t>(state.iterations()));
 }
 BENCHMARK(BM_DeltaCD);
+
+// The same pair through formation_coefficients, as the simulator's and the wake shards' ticks call it (world
+// poses, headings): the cost of one of the ~120 wake evaluations of a 16-aircraft tick.
+void BM_FormationDeltaCD(benchmark::State& state) {
+  const WakeModel model;
+  const std::vector<upwash::aero::FormationMember> leaders(1);
+  const std::vector<Eigen::Vector3d> positions = positions_near_optimum(leaders[0].params);
+  upwash::aero::FormationMember follower;
+  std::size_t i = 0;
+  for (auto _ : state) {
+    follower.pose.position_m = positions[i];
+    const auto coefficients = upwash::aero::formation_coefficients(model, leaders, follower);
+    benchmark::DoNotOptimize(coefficients);
+    i = (i + 1) % positions.size();
+  }
+  state.SetItemsProcessed(static_cast<int64_t>(state.iterations()));
+}
+BENCHMARK(BM_FormationDeltaCD);
 
 // The induced velocity at one point (all three components).
 void BM_InducedVelocity(benchmark::State& state) {
