@@ -15,6 +15,7 @@
 #include <fcntl.h>
 #include <fstream>
 #include <poll.h>
+#include <sched.h>
 #include <stdexcept>
 #include <sys/wait.h>
 #include <thread>
@@ -302,10 +303,20 @@ int collect(const std::vector<ChildProcess>& children, const LaunchOptions& o, C
 
 }  // namespace
 
+unsigned usable_cores() noexcept {
+  cpu_set_t set;
+  if (sched_getaffinity(0, sizeof set, &set) == 0) return static_cast<unsigned>(CPU_COUNT(&set));
+  return std::thread::hardware_concurrency();  // 0 when unknown
+}
+
+int shard_count(const config::Scenario& sc, const LaunchOptions& o) {
+  return o.shards == kAutoShards ? service::auto_shards(sc.followers.size(), usable_cores()) : o.shards;
+}
+
 std::vector<ChildProcess> plan_processes(const config::Scenario& sc, const LaunchOptions& o) {
   const std::filesystem::path bin = o.bin_dir.empty() ? program::program_dir() : o.bin_dir;
   std::vector<ChildProcess> plan;
-  for (service::ProcessSpec& p : service::process_table(sc, o.shards)) {
+  for (service::ProcessSpec& p : service::process_table(sc, shard_count(sc, o))) {
     ChildProcess c;
     c.argv = {(bin / service::executable_name(p.program)).string(), "--scenario", o.scenario_path, "--domain",
               std::to_string(o.domain_id)};
@@ -327,8 +338,8 @@ int run_launch(const LaunchOptions& given) {
   select_dds_profile(o.profile, program::data_dir());
   std::vector<ChildProcess> children = plan_processes(sc, o);
   check_plan(children, o);
-  std::fprintf(stderr, "[launch] %s: %zu processes on DDS domain %d (%s), run folder %s\n", sc.name.c_str(),
-               children.size(), o.domain_id, std::string(dds::vendor_name()).c_str(), o.out_dir.c_str());
+  std::fprintf(stderr, "[launch] %s: %zu processes (%d wake shards) on DDS domain %d (%s), run folder %s\n",
+               sc.name.c_str(), children.size(), shard_count(sc, o), o.domain_id, std::string(dds::vendor_name()).c_str(), o.out_dir.c_str());
 
   const auto t0 = Clock::now();
   const std::string failure = supervise(children, o.out_dir / "logs", run_timeout_s(sc, o), sc.ticks(), t0);

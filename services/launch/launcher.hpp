@@ -13,12 +13,15 @@
 
 namespace upwash::launch {
 
+/// LaunchOptions::shards for `--shards auto`.
+inline constexpr int kAutoShards = 0;
+
 /// What to start and how.
 struct LaunchOptions {
   std::string scenario_path;
   std::filesystem::path out_dir;
   int domain_id = -1;             ///< -1: derived from the launcher's pid (a domain of its own)
-  int shards = 1;                 ///< wake-field service instances
+  int shards = kAutoShards;       ///< wake-field service instances; kAutoShards: service::auto_shards
   std::filesystem::path bin_dir;  ///< folder holding the upwash-* programs; "": this program's
   std::string profile;            ///< vendor XML profile; "" = the shipped loopback one; "none" = vendor defaults
   double timeout_s = 0.0;         ///< 0: derived from the scenario
@@ -41,6 +44,13 @@ struct ChildProcess {
 /// The processes a scenario needs (service::process_table) with their command lines and start
 /// delays, in start order (reversed by `options.reverse_order`).
 std::vector<ChildProcess> plan_processes(const config::Scenario& scenario, const LaunchOptions& options);
+
+/// The cores this process may run on (its CPU affinity mask; what taskset and cgroups leave it).
+unsigned usable_cores() noexcept;
+
+/// The number of wake-field shards to start: `options.shards`, or for kAutoShards
+/// service::auto_shards of the scenario's followers and usable_cores().
+int shard_count(const config::Scenario& scenario, const LaunchOptions& options);
 
 /// Runs the whole thing; returns the launcher's exit code (0: every process exited 0).
 int run_launch(const LaunchOptions& options);

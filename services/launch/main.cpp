@@ -20,7 +20,11 @@ int main(int argc, char** argv) {
   app.add_option("--scenario", o.scenario_path, "scenario YAML (deploy/scenarios/*.yaml)")->required();
   app.add_option("--out", out, "run folder to write")->required();
   app.add_option("--domain", o.domain_id, "DDS domain id 0..232 (default: derived from the launcher's pid)");
-  app.add_option("--shards", o.shards, "number of wake-field service instances")->capture_default_str();
+  std::string shards = "auto";
+  app.add_option("--shards", shards,
+                 "number of wake-field service instances, or 'auto': min(followers, max(1, (cores - 2) / 2)), "
+                 "cores being those this process may run on (1 on a 2-core machine; docs/PROTOCOL.md)")
+      ->capture_default_str();
   app.add_option("--bin-dir", o.bin_dir, "folder holding the upwash-* programs to start (default: this program's)");
   app.add_option("--profile", o.profile,
                  "vendor XML profile for every process (default: the vendor's variable if set, else "
@@ -50,7 +54,14 @@ int main(int argc, char** argv) {
       auto [name, value] = split(f, "--fault");
       o.faults[name] = value;
     }
-    if (o.shards < 1) throw CLI::ValidationError("--shards", "must be >= 1");
+    if (shards != "auto") {
+      try {
+        o.shards = upwash::params::parse_int(shards);  // strict: "2x" is refused
+      } catch (const std::exception&) {
+        o.shards = 0;
+      }
+      if (o.shards < 1) throw CLI::ValidationError("--shards", "must be 'auto' or an integer >= 1, got '" + shards + "'");
+    }
     if (o.domain_id > 232) throw CLI::ValidationError("--domain", "must be 0..232");
   } catch (const CLI::ParseError& e) {
     return app.exit(e) == 0 ? 0 : 2;

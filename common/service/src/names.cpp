@@ -1,5 +1,6 @@
 #include "upwash/service/names.hpp"
 
+#include <algorithm>
 #include <utility>
 
 namespace upwash::service {
@@ -16,6 +17,11 @@ std::string follower_partition(std::string_view follower_id) {
 
 std::string aircraft_partition(std::string_view aircraft_id) {
   return std::string("upwash.aircraft.").append(aircraft_id);
+}
+
+int auto_shards(std::size_t followers, unsigned cores) noexcept {
+  const std::size_t by_cores = cores > 2 ? (cores - 2) / 2 : 0;  // 0 cores: unknown
+  return static_cast<int>(std::max<std::size_t>(1, std::min(followers, by_cores)));
 }
 
 std::string_view executable_name(Program program) noexcept {

@@ -74,6 +74,18 @@ TEST(Names, FollowerJIsServedByShardJModN) {
   EXPECT_EQ(shard_of(7, 3), 1);
 }
 
+TEST(Names, AutoShardsLeaveTwoCoresAndGiveEachShardTwo) {
+  EXPECT_EQ(auto_shards(2, 0), 1);   // cores unknown
+  EXPECT_EQ(auto_shards(2, 1), 1);
+  EXPECT_EQ(auto_shards(15, 2), 1);  // this machine: one shard whatever the formation
+  EXPECT_EQ(auto_shards(15, 4), 1);
+  EXPECT_EQ(auto_shards(15, 6), 2);
+  EXPECT_EQ(auto_shards(15, 16), 7);
+  EXPECT_EQ(auto_shards(15, 64), 15);  // never more than the followers
+  EXPECT_EQ(auto_shards(2, 64), 2);
+  EXPECT_EQ(auto_shards(0, 64), 1);  // never fewer than one
+}
+
 TEST(Names, AircraftIndexIsLeaderThenFollowersInScenarioOrder) {
   const config::Scenario sc = three_aircraft();
   const AircraftIndex index(sc);

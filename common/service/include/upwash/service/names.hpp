@@ -40,6 +40,14 @@ inline int shard_of(std::size_t follower_index, int shards) {
   return static_cast<int>(follower_index % static_cast<std::size_t>(shards));
 }
 
+/// The number of wake-field shards `upwash-launch --shards auto` starts for a scenario with
+/// `followers` followers on a machine with `cores` cores: min(followers, max(1, (cores - 2) / 2)).
+/// Two cores are left to the recorder and the clock, which every tick waits on, and a shard gets
+/// two of the rest: a shard is one more process among the N uav and F esc ones, so on a small
+/// machine it buys context switches, not parallel work (README, performance: "Cost against size").
+/// Never more shards than followers (an idle shard only costs), never fewer than one.
+int auto_shards(std::size_t followers, unsigned cores) noexcept;
+
 /// The programs a run is made of.
 enum class Program { recorder, wake, esc, uav, clock };
 
