@@ -18,6 +18,7 @@ void add_tune_command(CLI::App& app, int& exit_code);
 void add_montecarlo_command(CLI::App& app, int& exit_code);
 void add_merge_command(CLI::App& app, int& exit_code);
 void add_figures_command(CLI::App& app, int& exit_code);
+void add_formation_command(CLI::App& app, int& exit_code);
 void add_params_command(CLI::App& app, int& exit_code);
 
 /// Renders a figure with the matplotlib script `script` (in the lab's plots folder) and `args`.

@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
   upwash::lab::add_montecarlo_command(app, exit_code);
   upwash::lab::add_merge_command(app, exit_code);
   upwash::lab::add_figures_command(app, exit_code);
+  upwash::lab::add_formation_command(app, exit_code);
   upwash::lab::add_params_command(app, exit_code);
   try {
     app.parse(argc, argv);

@@ -17,6 +17,10 @@
 namespace upwash::lab {
 namespace {
 
+/// The half-width of the start region around each nominal slot, for formations that are not
+/// behind one leader [spans].
+constexpr double kAroundStartDefault_b = 0.3;
+
 struct Options {
   std::string scenario_path = (program::data_dir() / "scenarios" / "paper-3uav.yaml").string();
   int runs = 100;
@@ -24,7 +28,8 @@ struct Options {
   int threads = 0;
   std::vector<double> y_range_b{1.5, 3.0};
   std::vector<double> z_range_b{-0.2, 0.9};
-  std::string cost_model = "table";
+  std::string cost_model = "auto";
+  double around_b = -1.0;  ///< < 0: auto (study::behind_one_leader: the box; else 0.3 b)
   std::string tuned_path;
   bool json = false;
   std::string out_dir;
@@ -52,8 +57,11 @@ int run(const Options& o) {
   s.runs = o.runs;
   s.seed = o.seed;
   s.threads = o.threads;
-  s.region = {o.y_range_b[0], o.y_range_b[1], o.z_range_b[0], o.z_range_b[1]};
-  s.source = study::parse_cost_source(o.cost_model);
+  const bool simple = study::behind_one_leader(sc);
+  s.region = {o.y_range_b[0], o.y_range_b[1], o.z_range_b[0], o.z_range_b[1],
+              o.around_b >= 0.0 ? o.around_b : (simple ? 0.0 : kAroundStartDefault_b)};
+  s.source = o.cost_model == "auto" ? (simple ? study::CostSource::Table : study::CostSource::WakeModel)
+                                    : study::parse_cost_source(o.cost_model);
   if (!o.part.empty()) std::tie(s.part, s.parts) = parse_part(o.part);
   if (!o.part_file.empty() && o.part.empty()) throw std::invalid_argument("--part-file needs --part I/N");
   const std::string part_path = o.part_file.empty() ? default_part_file(s.part, s.parts) : o.part_file;
@@ -64,6 +72,7 @@ int run(const Options& o) {
   const double b = sc.span_m();
   // Every start the region can draw must be a legal start: inside each follower's envelope box.
   for (const config::FollowerSpec& f : sc.followers) {
+    if (s.region.around_start_b > 0.0) break;  // run_monte_carlo checks every drawn start
     const esc::SafetyEnvelope env(f.envelope, sc.dt_s);
     const double side = f.start_m.y() >= 0.0 ? 1.0 : -1.0;
     for (double y : o.y_range_b)
@@ -104,7 +113,14 @@ void add_montecarlo_command(CLI::App& app, int& exit_code) {
       ->expected(2)
       ->capture_default_str();
   cmd->add_option("--z-range", o->z_range_b, "z range of the starts [spans]")->expected(2)->capture_default_str();
-  cmd->add_option("--model", o->cost_model, "Delta C_D source of the runs: table (fast) or wake (full model)")
+  cmd->add_option("--around", o->around_b,
+                  "draw y and z within +-B spans of each follower's nominal start (relative to the aircraft it "
+                  "follows) instead of --y-range/--z-range; default: 0 (the box) when every follower flies behind the "
+                  "one leader, else 0.3")
+      ->type_name("B");
+  cmd->add_option("--model", o->cost_model,
+                  "Delta C_D source of the runs: table (fast; only behind one leader), wake (full model) or auto "
+                  "(table when every follower flies behind the one leader, else wake)")
       ->capture_default_str();
   add_tuned_option(*cmd, o->tuned_path);
   cmd->add_flag("--json", o->json, "print one JSON object instead of the summary");

@@ -152,17 +152,23 @@ void write_out(const std::filesystem::path& dir, const nlohmann::json& summary, 
 
 void print_text(const StudyRuns& study, const study::MonteCarloSummary& m) {
   const nlohmann::json& d = study.description;
-  const std::vector<double> y = d.at("region_b").at("y_abs").get<std::vector<double>>();
-  const std::vector<double> z = d.at("region_b").at("z").get<std::vector<double>>();
   std::printf("montecarlo %s: %d runs, seed %llu, cost model %s\n", d.at("scenario").get<std::string>().c_str(), m.runs,
               static_cast<unsigned long long>(d.at("seed").get<std::uint64_t>()),
               d.at("cost_model").get<std::string>().c_str());
   if (study.parts > 1)
     std::printf("  part %d/%d of a study of %d runs: runs %d to %d\n", study.part, study.parts, d.at("runs").get<int>(),
                 study.runs.front().index, study.runs.back().index);
-  std::printf(
-      "  starts: |y| uniform in [%.2f, %.2f] b, z uniform in [%.2f, %.2f] b, on each follower's side, at its x\n", y[0],
-      y[1], z[0], z[1]);
+  const nlohmann::json& region = d.at("region_b");
+  if (region.contains("around_start")) {
+    std::printf("  starts: y and z uniform within +-%.2f b of each follower's nominal start, at its x\n",
+                region.at("around_start").get<double>());
+  } else {
+    const std::vector<double> y = region.at("y_abs").get<std::vector<double>>();
+    const std::vector<double> z = region.at("z").get<std::vector<double>>();
+    std::printf(
+        "  starts: |y| uniform in [%.2f, %.2f] b, z uniform in [%.2f, %.2f] b, on each follower's side, at its x\n",
+        y[0], y[1], z[0], z[1]);
+  }
   for (const nlohmann::json& f : d.at("followers"))
     std::printf("  %-12s x = %.2f b, optimum (%.4f b, %.4f b)\n", f.at("id").get<std::string>().c_str(),
                 f.at("x_b").get<double>(), f.at("optimum_b")[0].get<double>(), f.at("optimum_b")[1].get<double>());
@@ -194,7 +200,9 @@ nlohmann::json study_description(const config::Scenario& sc, const std::string& 
           {"dt_s", sc.dt_s},
           {"runs", settings.runs},
           {"seed", settings.seed},
-          {"region_b", {{"y_abs", {g.y_abs_min_b, g.y_abs_max_b}}, {"z", {g.z_min_b, g.z_max_b}}}},
+          {"region_b", g.around_start_b > 0.0
+                           ? nlohmann::json{{"around_start", g.around_start_b}}
+                           : nlohmann::json{{"y_abs", {g.y_abs_min_b, g.y_abs_max_b}}, {"z", {g.z_min_b, g.z_max_b}}}},
           {"cost_model", std::string(study::to_string(settings.source))},
           {"followers", followers}};
 }

@@ -2,6 +2,8 @@
 
 #include "parallel_for.hpp"
 
+#include "upwash/sim/factory.hpp"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -69,6 +71,13 @@ class EnvelopeMonitor final : public sim::RunObserver {
 
 }  // namespace
 
+bool behind_one_leader(const config::Scenario& sc) {
+  if (sc.leaders.size() != 1) return false;
+  for (std::size_t i = 0; i < sc.followers.size(); ++i)
+    if (sc.followed_member(i) != 0) return false;
+  return true;
+}
+
 bool MonteCarloRun::converged() const {
   for (const MonteCarloFollower& f : followers)
     if (!f.converged) return false;
@@ -102,6 +111,13 @@ std::vector<Eigen::Vector3d> monte_carlo_starts(const config::Scenario& sc, cons
   UniformStream u(splitmix64(seed) ^ splitmix64(0x5eed0000ULL + static_cast<std::uint64_t>(index)));
   std::vector<Eigen::Vector3d> starts;
   for (const config::FollowerSpec& f : sc.followers) {
+    if (region.around_start_b > 0.0) {
+      const double a = region.around_start_b * b;
+      const double y = f.start_m.y() + a * (2.0 * u.next() - 1.0);
+      const double z = f.start_m.z() + a * (2.0 * u.next() - 1.0);
+      starts.emplace_back(f.start_m.x(), y, z);
+      continue;
+    }
     const double side = f.start_m.y() >= 0.0 ? 1.0 : -1.0;
     const double y_abs = region.y_abs_min_b + (region.y_abs_max_b - region.y_abs_min_b) * u.next();
     const double z = region.z_min_b + (region.z_max_b - region.z_min_b) * u.next();
@@ -144,14 +160,41 @@ MonteCarloResult run_monte_carlo(const config::Scenario& scenario, const MonteCa
   if (!(g.y_abs_max_b >= g.y_abs_min_b && g.y_abs_min_b >= 0.0 && g.z_max_b >= g.z_min_b))
     throw std::invalid_argument("montecarlo: empty or negative start region");
   const RunRange slice = slice_runs(settings.runs, settings.part, settings.parts);
+  const bool simple = behind_one_leader(scenario);
+  if (!simple && settings.source == CostSource::Table)
+    throw std::invalid_argument("montecarlo: " + scenario.name +
+                                " has chained followers or several leaders, and a cost table holds the first "
+                                "leader's wake only: use the wake model");
+  // Every run's starts must be a legal scenario (the load-time checks), before any run flies.
+  for (int index = slice.first; index < slice.end; ++index) {
+    config::Scenario sc = scenario;
+    const std::vector<Eigen::Vector3d> starts = monte_carlo_starts(scenario, g, settings.seed, index);
+    for (std::size_t k = 0; k < sc.followers.size(); ++k) sc.followers[k].start_m = starts[k];
+    try {
+      (void)config::parse_scenario(config::to_yaml(sc), scenario.name + " run " + std::to_string(index));
+    } catch (const config::ScenarioError& e) {
+      throw std::invalid_argument("montecarlo: a start the region drew is refused: " + std::string(e.what()));
+    }
+  }
   const auto start_time = std::chrono::steady_clock::now();
   // The context only depends on the followers' x, side, aircraft and envelope, which the random
   // starts keep: build it once for every run.
   const StudyContext context(scenario, settings.source, settings.table_step_b);
-  const sim::RunOptions options = context.run_options();
+  sim::RunOptions options = context.run_options();
+  if (!simple) {  // each follower's optimum given where the others end, searched at each run's end
+    options.tally.known_optima.clear();
+    options.tally.find_optima = true;
+  }
 
   MonteCarloResult result;
   result.optima = context.optima();
+  if (!simple) {  // reported: each follower's optimum in the nominal formation
+    const aero::WakeModel model(scenario.wake);
+    std::vector<aero::AircraftPose> poses;
+    for (const flight::AircraftState& s : sim::initial_states(scenario)) poses.push_back(s.pose);
+    for (std::size_t k = 0; k < scenario.followers.size(); ++k)
+      result.optima[k] = sim::find_formation_optimum(model, scenario, k, poses);
+  }
   result.runs.resize(static_cast<std::size_t>(slice.size()));
   const double b = scenario.span_m();
   detail::parallel_for(

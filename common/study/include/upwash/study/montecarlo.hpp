@@ -5,7 +5,18 @@
 // [y_abs_min_b, y_abs_max_b], z uniform in [z_min_b, z_max_b], in spans. The default,
 // |y| in [1.5b, 3.0b] and z in [-0.2b, 0.9b] at x = -3b, holds the paper's starts (2.4b, 0.6b) and
 // (2.6b, 0.7b), lies wholly inside the default envelope (|y| in [0.25b, 4b], z in [-1b, 1.5b]) and
-// outside the optimum's convergence radius, so every run has to seek.
+// outside the optimum's convergence radius, so every run has to seek. It is the region of a
+// formation whose followers all fly behind its one leader (paper-3uav.yaml). For any other
+// formation (chains, several leaders: v5, echelon8, v9, v16, two-formations) `upwash-lab
+// montecarlo` draws around each follower's nominal slot instead (around_start_b, default 0.3 b):
+// y and z each uniform in [start - 0.3 b, start + 0.3 b], relative to the aircraft it follows.
+// Every run's starts pass the load-time checks (config::parse_scenario: envelope boxes, minimum
+// separations over config::reach_boxes) before any run flies, or the study is refused.
+//
+// Optima: behind a lone leader each follower's optimum is searched once per study; in a chain or
+// beside another formation a follower's optimum depends on where the others end, so each run
+// searches it at its end (RunTally, sim::find_formation_optimum), and the cost table (the
+// leader's wake only) is refused: such a study runs on the wake model.
 //
 // Envelope check: every tick, each follower's true position (the offset the simulation flew, not
 // the command) is checked against its envelope's box and 3-D minimum separation from the leader.
@@ -37,7 +48,14 @@ namespace upwash::study {
 struct StartRegion {
   double y_abs_min_b = 1.5, y_abs_max_b = 3.0;  ///< |y|; the sign is the follower's scenario side
   double z_min_b = -0.2, z_max_b = 0.9;
+  /// > 0: instead of the box above, y and z each uniform within +-around_start_b of the follower's
+  /// scenario start (relative to the aircraft it follows) [spans]
+  double around_start_b = 0.0;
 };
+
+/// Whether every follower of `scenario` flies behind its only leader (the paper's layout: one
+/// optimum per follower for the whole study, the cost table allowed, the paper's start box).
+bool behind_one_leader(const config::Scenario& scenario);
 
 /// The run indices [first, end) of one slice of a study.
 struct RunRange {
