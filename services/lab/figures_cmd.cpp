@@ -1,5 +1,5 @@
 // upwash-lab figures: every figure of the paper (Figs. 5-12) from this project's own computations,
-// in one command. Each figure comes from the lab command that computes it (map, tune, compare,
+// in one command; with --scenario, instead the formation figures of any scenarios (`formation`). Each figure comes from the lab command that computes it (map, tune, compare,
 // montecarlo), run in this process with its own flags, so a figure here is exactly what a user
 // gets from that command; its data and stdout stay under DIR/data/.
 #include "lab.hpp"
@@ -28,6 +28,8 @@ struct Options {
   int iterations = 15;
   int montecarlo_runs = 40;
   int threads = 0;
+  std::vector<std::string> scenarios;  ///< with any: only their formation figures
+  std::vector<double> meander;         ///< for those: --leader-meander of `formation`
 };
 
 /// Points stdout at a file for its lifetime (the lab commands print their results there).
@@ -65,6 +67,7 @@ void run_lab_command(std::vector<std::string> args, const fs::path& log) {
   add_compare_command(app, exit_code);
   add_tune_command(app, exit_code);
   add_montecarlo_command(app, exit_code);
+  add_formation_command(app, exit_code);
   std::string line;
   for (const std::string& a : args) line += (line.empty() ? "" : " ") + a;
   std::reverse(args.begin(), args.end());  // CLI11 takes the arguments in reverse order
@@ -100,6 +103,21 @@ int run(const Options& o) {
     std::fprintf(stderr, "figures: %-58s %6.1f s\n", what.c_str(),
                  std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
   };
+  if (!o.scenarios.empty()) {  // `formation` per scenario: NAME-formation.png, NAME-offsets.png
+    for (const std::string& path : o.scenarios) {
+      const std::string name = fs::path(path).stem().string() + (o.meander.empty() ? "" : "-meander");
+      const fs::path dir = data / ("formation_" + name);
+      std::vector<std::string> args{"formation", "--scenario", path, "--out", dir.string()};
+      if (!o.meander.empty())
+        args.insert(args.end(), {"--leader-meander", std::to_string(o.meander.at(0)), std::to_string(o.meander.at(1))});
+      step("formation figures of " + name, [&] { run_lab_command(args, data / ("formation_" + name + ".txt")); });
+      figure(dir / "formation.png", name + "-formation.png");
+      figure(dir / "offsets.png", name + "-offsets.png");
+    }
+    for (const std::string& name : written) std::printf("%s\n", (out / name).c_str());
+    for (const std::string& name : missing) std::fprintf(stderr, "figures: %s was not drawn\n", name.c_str());
+    return missing.empty() ? 0 : 1;
+  }
   const std::string threads = std::to_string(o.threads), seed = std::to_string(o.seed);
   const std::string repeats = std::to_string(o.repeats), population = std::to_string(o.population),
                     iterations = std::to_string(o.iterations);
@@ -180,6 +198,12 @@ void add_figures_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--iterations", o->iterations, "tuning iterations (Table 1: 15)")->capture_default_str();
   cmd->add_option("--montecarlo-runs", o->montecarlo_runs, "Monte Carlo runs for fig. 12")->capture_default_str();
   cmd->add_option("--threads", o->threads, "worker threads (0 = all cores)")->capture_default_str();
+  cmd->add_option("--scenario", o->scenarios,
+                  "instead of the paper's figures: the formation figures of these scenarios (upwash-lab formation: "
+                  "NAME-formation.png, plan and front view with the wake lines; NAME-offsets.png), their data under "
+                  "data/formation_NAME");
+  cmd->add_option("--leader-meander", o->meander, "with --scenario: AMPLITUDE_B PERIOD_S of the first leader")
+      ->expected(2);
   cmd->callback([o, &exit_code] { exit_code = run(*o); });
 }
 

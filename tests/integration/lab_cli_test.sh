@@ -11,7 +11,7 @@ check() {  # check NAME COMMAND...: passes when COMMAND succeeds
   if "$@"; then passed=$((passed + 1)); else failed=$((failed + 1)); echo "FAIL: $name"; fi
 }
 
-for sub in "" wake map sim compare tune montecarlo merge figures; do
+for sub in "" wake map sim compare tune montecarlo merge figures formation; do
   check "--help $sub" bash -c "'$lab' $sub --help | grep -qi usage"
 done
 
@@ -107,6 +107,25 @@ assert set(('p50','p90','max'))<=set(j['t_converge_s']) and 0<j['t_converge_s'][
 for f in runs.csv paths.csv montecarlo.json; do check "montecarlo out has $f" test -s "$tmp/mc/$f"; done
 "$lab" montecarlo --runs 1 --y-range 0.1 3 >/dev/null 2>"$tmp/err"; rc=$?
 check "montecarlo region outside the envelope refused" bash -c "test $rc -ne 0 && grep -q 'outside the envelope' '$tmp/err'"
+
+# A bigger formation (v5, cut to 3 s): figures --scenario draws its formation figures through
+# `formation`, whose formation.json holds the joint optimum, no worse than where the ESCs are; montecarlo
+# takes it (starts around each nominal slot, wake model).
+sed 's/^duration_s: .*/duration_s: 3/' "$src/deploy/scenarios/v5.yaml" > "$tmp/v5.yaml"
+"$lab" figures --scenario "$tmp/v5.yaml" --out "$tmp/figv5" > "$tmp/figv5.txt" 2>/dev/null
+check "figures --scenario v5: formation.json" /usr/bin/python3 -c "
+import json; j=json.load(open('$tmp/figv5/data/formation_v5/formation.json'))
+assert [f['depth'] for f in j['followers']]==[1,2,1,2], j['followers']
+assert j['joint_total_saving_pct']>=j['end_total_saving_pct'], j"
+if /usr/bin/python3 -c 'import matplotlib' 2>/dev/null; then
+  for f in v5-formation.png v5-offsets.png; do check "figures --scenario v5: $f" test -s "$tmp/figv5/$f"; done
+fi
+"$lab" montecarlo --scenario "$tmp/v5.yaml" --runs 1 --json > "$tmp/mcv5.json"
+check "montecarlo v5" /usr/bin/python3 -c "
+import json; j=json.load(open('$tmp/mcv5.json'))
+assert j['runs']==1 and j['envelope_violations']==0, j"
+"$lab" montecarlo --scenario "$tmp/v5.yaml" --runs 1 --model table >/dev/null 2>"$tmp/err"; rc=$?
+check "montecarlo v5 on the table refused" bash -c "test $rc -ne 0 && grep -q 'use the wake model' '$tmp/err'"
 
 # montecarlo --part I/N, then merge: for N = 1, 3 and 7 the same JSON and files as one call, byte for
 # byte once wall_s is removed (merge adds up the parts' wall times).

@@ -51,10 +51,11 @@ def main(run_dir):
     ax_plan.set_ylabel("y [spans] (left)")
     ax_plan.set_title(f"{form['scenario']}: plan view at the end, wake lines at +-pi b/8")
     ax_plan.set_aspect("equal", adjustable="datalim")
-    ax_front.set_xlabel("y [spans] (left)")
+    ax_front.set_xlabel("y [spans] (left), world frame")
     ax_front.set_ylabel("z [spans] (up)")
     ax_front.set_title("front view (dots: wake lines; hollow: joint optimum)")
-    ax_front.set_aspect("equal", adjustable="datalim")
+    zs = [(p[2] - ref[2]) / b for _, p, _ in aircraft]
+    ax_front.set_ylim(min(zs) - 0.3, max(zs) + 0.3)  # world z: the optima sit near the wake's height
     ax_front.legend(fontsize=7, ncol=2)
     fig.savefig(f"{run_dir}/formation.png", dpi=110)
 
