@@ -21,6 +21,34 @@ study::MonteCarloSettings quick_settings(int runs) {
 
 }  // namespace
 
+TEST(MonteCarlo, ABiggerFormationDrawsAroundEachNominalSlot) {
+  const config::Scenario paper = paper_3uav();
+  const config::Scenario v5 = config::load_scenario(std::string(UPWASH_SCENARIO_DIR) + "/v5.yaml");
+  EXPECT_TRUE(study::behind_one_leader(paper));
+  EXPECT_FALSE(study::behind_one_leader(v5));
+  study::StartRegion region;
+  region.around_start_b = 0.3;
+  for (int i = 0; i < 50; ++i) {
+    const std::vector<Eigen::Vector3d> starts = study::monte_carlo_starts(v5, region, 4, i);
+    ASSERT_EQ(starts.size(), v5.followers.size());
+    for (std::size_t k = 0; k < starts.size(); ++k) {
+      const Eigen::Vector3d d = starts[k] - v5.followers[k].start_m;
+      EXPECT_EQ(d.x(), 0.0);
+      EXPECT_LE(std::abs(d.y()), 0.3 * kSpan);
+      EXPECT_LE(std::abs(d.z()), 0.3 * kSpan);
+    }
+  }
+  // The cost table holds the first leader's wake only: refused for a chain.
+  study::MonteCarloSettings s = quick_settings(1);
+  s.region = region;
+  EXPECT_THROW(study::run_monte_carlo(v5, s), std::invalid_argument);
+  // A region whose draws break the load-time checks is refused before any run flies.
+  s.source = study::CostSource::WakeModel;
+  s.region.around_start_b = 3.0;
+  s.runs = 20;
+  EXPECT_THROW(study::run_monte_carlo(v5, s), std::invalid_argument);
+}
+
 TEST(MonteCarlo, StartsAreDrawnInTheRegionOnEachFollowersSide) {
   const config::Scenario sc = paper_3uav();
   ASSERT_EQ(sc.followers.size(), 2u);
