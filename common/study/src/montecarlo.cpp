@@ -165,8 +165,9 @@ MonteCarloResult run_monte_carlo(const config::Scenario& scenario, const MonteCa
     throw std::invalid_argument("montecarlo: " + scenario.name +
                                 " has chained followers or several leaders, and a cost table holds the first "
                                 "leader's wake only: use the wake model");
-  // Every run's starts must be a legal scenario (the load-time checks), before any run flies.
-  for (int index = slice.first; index < slice.end; ++index) {
+  // Around the nominal slots every run's starts must be a legal scenario (the load-time checks),
+  // before any run flies; the paper's box is checked against the envelopes by its caller.
+  for (int index = slice.first; g.around_start_b > 0.0 && index < slice.end; ++index) {
     config::Scenario sc = scenario;
     const std::vector<Eigen::Vector3d> starts = monte_carlo_starts(scenario, g, settings.seed, index);
     for (std::size_t k = 0; k < sc.followers.size(); ++k) sc.followers[k].start_m = starts[k];

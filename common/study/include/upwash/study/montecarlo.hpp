@@ -10,7 +10,7 @@
 // formation (chains, several leaders: v5, echelon8, v9, v16, two-formations) `upwash-lab
 // montecarlo` draws around each follower's nominal slot instead (around_start_b, default 0.3 b):
 // y and z each uniform in [start - 0.3 b, start + 0.3 b], relative to the aircraft it follows.
-// Every run's starts pass the load-time checks (config::parse_scenario: envelope boxes, minimum
+// Around the nominal slots, every run's starts pass the load-time checks (config::parse_scenario: envelope boxes, minimum
 // separations over config::reach_boxes) before any run flies, or the study is refused.
 //
 // Optima: behind a lone leader each follower's optimum is searched once per study; in a chain or
