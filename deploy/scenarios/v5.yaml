@@ -2,6 +2,9 @@
 # Each follower flies behind the one ahead of it (`follows`), starts 1.4 b out and 0.3 b up from
 # it, and seeks its own drag minimum in the superposed wake of every aircraft ahead. Dither
 # frequencies alternate 30 and 44 rad/s down each chain, so no follower dithers like the one it follows.
+# A follower of a follower flies relative to that aircraft's pose low-passed over 1 s
+# (`reference_tau_s`), so it does not copy its dither and seeking moves; without that most of
+# them stall near their start (common/flight/src/follower.cpp).
 name: v5
 description: "a V of five: a leader and two followers on each side"
 clock: lockstep
@@ -19,6 +22,7 @@ followers:
   - id: left2
     follows: left1
     start: [-3b, 1.4b, 0.3b]
+    reference_tau_s: 1
     controller: nr
     nr: {dither: {omega_y_rps: 44, omega_z_rps: 44}}
   - id: right1
@@ -28,5 +32,6 @@ followers:
   - id: right2
     follows: right1
     start: [-3b, -1.4b, 0.3b]
+    reference_tau_s: 1
     controller: nr
     nr: {dither: {omega_y_rps: 44, omega_z_rps: 44}}

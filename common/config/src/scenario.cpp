@@ -145,6 +145,9 @@ const params::Table<FollowerSpec>& follower_table() {
       R::section("second_order", &FollowerSpec::second_order, second_order_table(), "the second-order autopilot"),
       R::number("noise_std", &FollowerSpec::noise_std, "-", Bound::NonNegative,
                 "standard deviation of the Delta C_D measurement noise"),
+      R::number("reference_tau_s", &FollowerSpec::reference_tau_s, "s", Bound::NonNegative,
+                "time constant of the low-pass of the followed aircraft's pose it flies relative to (0: none); "
+                "1 lets a follower of a follower converge"),
   });
   return table;
 }

@@ -1,5 +1,8 @@
 #include "upwash/flight/follower.hpp"
 
+#include <cmath>
+#include <stdexcept>
+
 namespace upwash::flight {
 
 aero::AircraftPose predict_pose(const AircraftState& newest, std::uint64_t newest_tick, std::uint64_t tick,
@@ -8,14 +11,32 @@ aero::AircraftPose predict_pose(const AircraftState& newest, std::uint64_t newes
   return {newest.pose.position_m + newest.velocity_mps * ahead_s, newest.pose.yaw_rad};
 }
 
+ReferenceFilter::ReferenceFilter(double tau_s, const AircraftState& followed_start)
+    : tau_s_(tau_s), reference_(followed_start) {
+  if (!(tau_s >= 0.0) || !std::isfinite(tau_s)) throw std::invalid_argument("ReferenceFilter: tau_s must be >= 0");
+}
+
+AircraftState ReferenceFilter::step(const aero::AircraftPose& followed_at, const Eigen::Vector3d& followed_velocity_mps,
+                                    double dt_s) {
+  if (tau_s_ == 0.0) return {followed_at, followed_velocity_mps};
+  const double pull = 1.0 - std::exp(-dt_s / tau_s_);
+  reference_.pose.position_m += reference_.velocity_mps * dt_s;  // coast, then correct
+  reference_.velocity_mps += pull * (followed_velocity_mps - reference_.velocity_mps);
+  reference_.pose.position_m += pull * (followed_at.position_m - reference_.pose.position_m);
+  reference_.pose.yaw_rad = followed_at.yaw_rad;
+  return reference_;
+}
+
 Follower::Follower(std::string id, const aero::AircraftParams& params, const Eigen::Vector3d& start_rel_m,
                    std::unique_ptr<Autopilot> autopilot, double noise_std, std::uint64_t noise_seed,
-                   const AircraftState& followed_start, const aero::AircraftParams& followed_params)
+                   const AircraftState& followed_start, const aero::AircraftParams& followed_params,
+                   double reference_tau_s)
     : id_(std::move(id)),
       params_(params),
       followed_params_(followed_params),
       x_rel_m_(start_rel_m.x()),
       autopilot_(std::move(autopilot)),
+      reference_(reference_tau_s, followed_start),
       noise_std_(noise_std),
       rng_(noise_seed),
       yaw_rad_(followed_start.pose.yaw_rad),
@@ -31,10 +52,20 @@ double Follower::measure(double true_delta_cd) {
 
 void Follower::step(const Eigen::Vector2d& command_yz_m, const aero::AircraftPose& followed_at,
                     const Eigen::Vector3d& followed_velocity_mps, double dt_s) {
+  // A chained follower's drag depends on where it is relative to every aircraft ahead, but its ESC
+  // sees only its offset from the one it follows. Flying relative to that aircraft's raw pose, it
+  // copies in the world that aircraft's dither and seeking moves, which its cost feels through
+  // the wakes further ahead; in echelon8 the EKF of the second follower then locks a Hessian
+  // estimate 10-100 times too large and of the wrong sign within its first ten ticks, and the
+  // Newton step stalls near the start (echelon8: 1 of 7 converged). Flying relative to the smoothed
+  // reference (the aircraft's moves then show in the measured offset, so the filter explains them)
+  // made every follower of echelon8 (7/7) and v16 (15/15) converge with tau = 1 s; 0.2 and 0.5 s
+  // left 1 to 3 stalled; measuring the offset from the reference instead stalled at every tau tried.
   const Eigen::Vector3d from_m = autopilot_->position();
-  const Eigen::Vector3d target = aero::body_to_world(followed_at, followed_params_.alpha_rad,
+  const AircraftState reference = reference_.step(followed_at, followed_velocity_mps, dt_s);
+  const Eigen::Vector3d target = aero::body_to_world(reference.pose, followed_params_.alpha_rad,
                                                      Eigen::Vector3d(x_rel_m_, command_yz_m.x(), command_yz_m.y()));
-  autopilot_->step(target, followed_velocity_mps, dt_s);
+  autopilot_->step(target, reference.velocity_mps, dt_s);
   yaw_rad_ = followed_at.yaw_rad;  // a follower flies parallel to the aircraft it follows
   velocity_mps_ = (autopilot_->position() - from_m) / dt_s;
   relative_m_ = aero::world_to_body(followed_at, followed_params_.alpha_rad, autopilot_->position());

@@ -48,7 +48,7 @@ std::unique_ptr<flight::Follower> make_follower(const config::Scenario& sc, std:
                                                      : flight::make_ideal_autopilot();
   return std::make_unique<flight::Follower>(f.id, f.aircraft, f.start_m, std::move(autopilot), f.noise_std,
                                             flight::stream_seed(sc.seed, f.id), start.at(ahead),
-                                            sc.member_aircraft(ahead));
+                                            sc.member_aircraft(ahead), f.reference_tau_s);
 }
 
 }  // namespace upwash::sim

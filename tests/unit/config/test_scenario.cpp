@@ -136,6 +136,8 @@ TEST(Scenario, RefusesNumbersWithTrailingCharacters) {
 TEST(Scenario, RangesAndListsKeepTheirReasons) {
   EXPECT_EQ(refusal("dt_s: -1\n" + kMinimal), "test.yaml: dt_s: must be > 0, got -1");
   EXPECT_EQ(refusal(kMinimal + "    noise_std: -1\n"), "test.yaml: followers[0].noise_std: must be >= 0, got -1");
+  EXPECT_EQ(refusal(kMinimal + "    reference_tau_s: -0.2\n"),
+            "test.yaml: followers[0].reference_tau_s: must be >= 0, got -0.2");
   EXPECT_EQ(refusal(kMinimal + "    nr: {differences: 0}\n"),
             "test.yaml: followers[0].nr.differences: must be >= 1, got 0");
   EXPECT_EQ(refusal(kMinimal + "    nr: {q_diag: [1, 1, 0, 1]}\n"),

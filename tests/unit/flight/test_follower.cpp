@@ -2,6 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
 using namespace upwash;
 
 namespace {
@@ -51,4 +55,32 @@ TEST(Follower, NoiseStreamIsSeededPerFollower) {
   EXPECT_NE(ma, 0.0);
   flight::Follower quiet("q", params, {-27, 20, 5}, flight::make_ideal_autopilot(), 0.0, 1, at(*path, 0), params);
   EXPECT_EQ(quiet.measure(-1e-3), -1e-3);
+}
+
+TEST(ReferenceFilter, TauZeroIsThePredictedPoseItself) {
+  const flight::AircraftState start{{Eigen::Vector3d(0.0, 5.0, 1000.0), 0.1}, Eigen::Vector3d(152.0, 0.0, 0.0)};
+  flight::ReferenceFilter none(0.0, start);
+  const aero::AircraftPose p{Eigen::Vector3d(0.2, 5.3, 1000.1), 0.1};
+  const flight::AircraftState r = none.step(p, Eigen::Vector3d(150.0, 1.0, 0.0), 1e-3);
+  EXPECT_EQ(r.pose.position_m, p.position_m);
+  EXPECT_EQ(r.velocity_mps, Eigen::Vector3d(150.0, 1.0, 0.0));
+  EXPECT_THROW(flight::ReferenceFilter(-0.1, start), std::invalid_argument);
+}
+
+TEST(ReferenceFilter, TracksConstantVelocityWithoutLagAndSmoothsADither) {
+  // The followed aircraft flies at 152 m/s with the ESC's dither (0.003 b at 30 rad/s) on y:
+  // the reference keeps up with its motion (no lag of v tau = 152 m) and its dither shrinks.
+  const double dt = 1e-3, amplitude_m = 0.027432, omega_rps = 30.0;
+  const Eigen::Vector3d v(152.0, 0.0, 0.0), p0(0.0, 10.0, 1000.0);
+  flight::ReferenceFilter filter(1.0, {{p0, 0.0}, v});
+  double worst_m = 0.0;
+  for (std::uint64_t k = 1; k <= 4000; ++k) {
+    const double t = static_cast<double>(k) * dt;
+    const Eigen::Vector3d dither(0.0, amplitude_m * std::sin(omega_rps * t), 0.0);
+    const Eigen::Vector3d dither_v(0.0, amplitude_m * omega_rps * std::cos(omega_rps * t), 0.0);
+    const flight::AircraftState r = filter.step({p0 + v * t + dither, 0.0}, v + dither_v, dt);
+    if (k > 2000) worst_m = std::max(worst_m, (r.pose.position_m - (p0 + v * t)).norm());
+  }
+  EXPECT_LT(worst_m, 0.2 * amplitude_m) << "the dither passes the filter";
+  EXPECT_GT(worst_m, 0.0);
 }

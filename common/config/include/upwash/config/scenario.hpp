@@ -53,6 +53,7 @@ struct FollowerSpec {
   AutopilotKind autopilot = AutopilotKind::Ideal;
   flight::SecondOrderParams second_order;
   double noise_std = 0.0;  ///< standard deviation of the Delta C_D measurement noise [-]
+  double reference_tau_s = 0.0;  ///< low-pass of the followed aircraft's pose it flies relative to [s]
 };
 
 /// A whole run.

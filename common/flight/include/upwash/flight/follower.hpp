@@ -18,6 +18,23 @@ namespace upwash::flight {
 aero::AircraftPose predict_pose(const AircraftState& newest, std::uint64_t newest_tick, std::uint64_t tick,
                                 double dt_s);
 
+/// The point a follower flies relative to: the followed aircraft's predicted pose, low-passed
+/// (first order, time constant tau) in position and velocity. The reference coasts at its own
+/// velocity and is pulled towards the predicted pose, so a followed aircraft at constant velocity
+/// is tracked without lag; its dither and its fast seeking moves are smoothed away. Heading is
+/// not filtered. tau = 0: the reference is the predicted pose itself.
+class ReferenceFilter {
+ public:
+  /// `tau_s` >= 0 (std::invalid_argument otherwise); `followed_start`: the followed aircraft at tick 0.
+  ReferenceFilter(double tau_s, const AircraftState& followed_start);
+  /// The reference at the new tick, from the followed aircraft's predicted pose and velocity there.
+  AircraftState step(const aero::AircraftPose& followed_at, const Eigen::Vector3d& followed_velocity_mps, double dt_s);
+
+ private:
+  double tau_s_;
+  AircraftState reference_;
+};
+
 /// One follower, flying at a commanded offset in the body frame of the aircraft it follows. The
 /// same object runs in the in-process simulation and inside upwash-uav, so both produce the same
 /// poses.
@@ -25,10 +42,12 @@ class Follower {
  public:
   /// `start_rel_m`: start offset in the followed aircraft's body frame (x stays fixed; the ESC
   /// moves y, z); `followed_start`: that aircraft's state at tick 0; `noise_seed`: seed of this
-  /// follower's own measurement-noise stream.
+  /// follower's own measurement-noise stream; `reference_tau_s`: time constant of the ReferenceFilter
+  /// it flies relative to (0: the followed aircraft's predicted pose).
   Follower(std::string id, const aero::AircraftParams& params, const Eigen::Vector3d& start_rel_m,
            std::unique_ptr<Autopilot> autopilot, double noise_std, std::uint64_t noise_seed,
-           const AircraftState& followed_start, const aero::AircraftParams& followed_params);
+           const AircraftState& followed_start, const aero::AircraftParams& followed_params,
+           double reference_tau_s = 0.0);
 
   const std::string& id() const { return id_; }
   const aero::AircraftParams& params() const { return params_; }
@@ -40,8 +59,9 @@ class Follower {
   /// The drag measurement for a true Delta C_D: adds this follower's Gaussian noise.
   double measure(double true_delta_cd);
   /// Fly one tick of dt_s towards the commanded (y, z) offset (x held at its start), relative to
-  /// `followed_at`, the followed aircraft's predicted pose at the new tick (predict_pose), which
-  /// moves at `followed_velocity_mps`.
+  /// the ReferenceFilter of `followed_at`, the followed aircraft's predicted pose at the new tick
+  /// (predict_pose), which moves at `followed_velocity_mps`. relative_position() is then measured
+  /// from `followed_at` itself.
   void step(const Eigen::Vector2d& command_yz_m, const aero::AircraftPose& followed_at,
             const Eigen::Vector3d& followed_velocity_mps, double dt_s);
 
@@ -51,6 +71,7 @@ class Follower {
   aero::AircraftParams followed_params_;
   double x_rel_m_;
   std::unique_ptr<Autopilot> autopilot_;
+  ReferenceFilter reference_;
   double noise_std_;
   std::mt19937_64 rng_;
   std::normal_distribution<double> normal_{0.0, 1.0};
