@@ -17,7 +17,7 @@ TEST(StudyCostModel, TableMatchesTheWakeModelOnBothSides) {
   const study::StudyContext table(sc, study::CostSource::Table), wake(sc, study::CostSource::WakeModel);
   const double b = sc.span_m(), scale = sc.followers[0].aircraft.own_induced_drag();
   double worst = 0.0;
-  for (double y : {0.3, 0.8, 0.9958, 1.2, 2.4, 3.9})
+  for (double y : {0.55, 0.8, 0.9958, 1.2, 2.4, 3.9})  // inside the default envelope (|y| >= 0.5 b)
     for (double z : {-0.9, 0.0, 0.2361, 0.6, 1.4})
       for (std::size_t side : {0u, 1u}) {
         const Eigen::Vector3d p(-3 * b, (side ? -y : y) * b, z * b);
