@@ -282,7 +282,7 @@ void check_dither(const Scenario& sc, const Section& top) {
     if (mine && theirs && (mine->omega_y_rps == theirs->omega_y_rps || mine->omega_z_rps == theirs->omega_z_rps))
       top.fail_at("followers[" + std::to_string(i) + "]." + sc.followers[i].controller.chosen() + ".dither",
                   "the same dither frequency as '" + ahead.id +
-                      "', which it follows: give it its own (omega_y_rps, omega_z_rps), e.g. 1.23 times theirs");
+                      "', which it follows: give it its own (omega_y_rps, omega_z_rps; the shipped chains alternate 30 and 44)");
   }
 }
 

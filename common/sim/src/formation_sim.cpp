@@ -14,6 +14,8 @@ RunResult run_scenario(const config::Scenario& sc, const RunOptions& options) {
   std::vector<std::unique_ptr<flight::LeaderPath>> paths;
   for (const config::LeaderSpec& l : sc.leaders) paths.push_back(make_leader_path(l));
   std::vector<flight::AircraftState> states = initial_states(sc), previous = states;
+  std::vector<std::size_t> ahead_of(sc.followers.size());  // looked up once, not by id every tick
+  for (std::size_t i = 0; i < ahead_of.size(); ++i) ahead_of[i] = sc.followed_member(i);
   std::vector<std::unique_ptr<flight::Follower>> followers;
   std::vector<std::unique_ptr<esc::ExtremumSeeker>> seekers;
   for (std::size_t i = 0; i < sc.followers.size(); ++i) {
@@ -34,7 +36,7 @@ RunResult run_scenario(const config::Scenario& sc, const RunOptions& options) {
       std::swap(states, previous);
       for (std::size_t m = 0; m < leaders; ++m) states[m] = flight::path_state(*paths[m], k, dt);
       for (std::size_t i = 0; i < followers.size(); ++i) {
-        const flight::AircraftState& ahead = previous[sc.followed_member(i)];
+        const flight::AircraftState& ahead = previous[ahead_of[i]];
         followers[i]->step(commands[i], flight::predict_pose(ahead, k - 1, k, dt), ahead.velocity_mps, dt);
         states[leaders + i] = followers[i]->state();
       }

@@ -208,7 +208,7 @@ followers:
   - {id: c, follows: a, start: [-3b, 2b, 0]}
 )"),
             "test.yaml: followers[1].nr.dither: the same dither frequency as 'a', which it follows: give it its own "
-            "(omega_y_rps, omega_z_rps), e.g. 1.23 times theirs");
+            "(omega_y_rps, omega_z_rps; the shipped chains alternate 30 and 44)");
 }
 
 TEST(Scenario, SeveralLeadersAndChainsAreMembersInFileOrder) {
