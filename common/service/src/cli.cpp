@@ -19,8 +19,14 @@ ServiceCli::ServiceCli(std::string program, const std::string& description)
   app_.add_option("--domain", domain_, "DDS domain id 0.." + std::to_string(dds::kMaxDomainId) + ", one per run")
       ->capture_default_str()
       ->check(CLI::Range(0, static_cast<int>(dds::kMaxDomainId)));
+  app_.add_option("--state-dir", state_dir_,
+                  "folder for this process's journal, so that a restart can resume it (upwash-launch gives "
+                  "RUN/state); without it the process cannot be resumed");
+  app_.add_flag("--resume", resume_,
+                "resume from the journal in --state-dir (a restart after a crash) instead of starting afresh");
   app_.footer(
-      "Exit codes: 0 clean run or SIGINT/SIGTERM, 1 runtime failure, 2 bad arguments or scenario.\n"
+      "Exit codes: 0 clean run or SIGINT/SIGTERM, 1 runtime failure, 2 bad arguments or scenario, 3 a failure\n"
+      "a restart cannot mend (full disk, unresumable state).\n"
       "The DDS vendor profile in " +
       std::string(dds::vendor_profile_variable()) + " is honoured. Protocol: docs/PROTOCOL.md.");
 }
@@ -43,7 +49,8 @@ int ServiceCli::run(int argc, char** argv, const std::function<int(const Service
     return kExitUsage;
   }
   try {
-    ServiceContext context{program_, scenario_path_, config::load_scenario(scenario_path_), domain_};
+    ServiceContext context{program_,   scenario_path_, config::load_scenario(scenario_path_), domain_,
+                           state_dir_, resume_};
     return body(context);
   } catch (const config::ScenarioError& e) {
     std::cerr << program_ << ": " << e.what() << "\n";

@@ -4,6 +4,7 @@
 #include <CLI/CLI.hpp>
 
 #include <cstdint>
+#include <filesystem>
 #include <functional>
 #include <stdexcept>
 #include <string>
@@ -16,6 +17,9 @@ namespace upwash::service {
 inline constexpr int kExitOk = 0;       ///< clean run, or SIGINT/SIGTERM
 inline constexpr int kExitFailure = 1;  ///< runtime failure: DDS error, a peer lost after the start
 inline constexpr int kExitUsage = 2;    ///< bad arguments or a bad scenario
+/// A failure that a restart cannot mend (a full disk, a state that cannot be resumed): the
+/// launcher's restart policy does not restart a process that exits with it.
+inline constexpr int kExitFatal = 3;
 
 /// A flag value that is wrong given the scenario (e.g. an --id that is not in it): exit 2.
 class UsageError : public std::runtime_error {
@@ -29,6 +33,11 @@ struct ServiceContext {
   std::string scenario_path;  ///< as given
   config::Scenario scenario;  ///< loaded and validated
   std::int32_t domain = 0;    ///< DDS domain id
+  /// Where the process keeps what it needs to resume after a crash (its journal); "" = nowhere,
+  /// the process cannot be resumed. The recorder's state is its run folder (--out).
+  std::filesystem::path state_dir;
+  /// Resume from the state in state_dir (a restart); false: start afresh, discarding it.
+  bool resume = false;
 };
 
 /// The common flags plus the service's own, and the mapping of failures to exit codes.
@@ -55,6 +64,8 @@ class ServiceCli {
   CLI::App app_;
   std::string scenario_path_;
   std::int32_t domain_ = 0;
+  std::string state_dir_;
+  bool resume_ = false;
 };
 
 }  // namespace upwash::service
