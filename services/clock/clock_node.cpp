@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "upwash/dds/dds.hpp"
+#include "upwash/params/numbers.hpp"
 #include "upwash/service/names.hpp"
 #include "upwash/service/runtime.hpp"
 
@@ -19,11 +20,6 @@ using service::Invalid;
 using service::RunState;
 using service::SteadyClock;
 
-/// Between "everyone is ready" and Tick 0. Each process says ready only once its own writers
-/// have matched the readers it can count from the scenario; this covers the few it cannot (wake
-/// shards beyond the first reading every Pose), whose matching lags the reader side by a few ms
-/// at most (DDS-NOTES.md: matched is not ready).
-constexpr auto kStartGrace = 100ms;
 /// The launcher parses our progress lines; more than two a second would only cost.
 constexpr auto kProgressEvery = 500ms;
 /// Wall clock: after the last tick, how long to wait for the stragglers before stopping anyway.
@@ -44,6 +40,9 @@ class ClockNode {
         seen_(expected_.size(), false),
         heard_at_(expected_.size()),
         lost_(expected_.size(), false),
+        waiting_for_(expected_.size()),
+        missing_timeout_(seconds(sc_.recovery.missing_timeout_s)),
+        stall_timeout_(seconds(sc_.recovery.stall_timeout_s)),
         rt_(ctx, std::string(service::kClockName)),
         tick_writer_(rt_.participant()),
         control_(rt_.participant()),
@@ -64,18 +63,21 @@ class ClockNode {
   }
 
  private:
-  enum class Phase { waiting, grace, running };
+  enum class Phase { waiting, running };
+
+  static SteadyClock::duration seconds(double s) {
+    return std::chrono::duration_cast<SteadyClock::duration>(std::chrono::duration<double>(s));
+  }
 
   /// Takes the progress, starts the run when everyone is ready, releases ticks, stops at the
   /// end; false once stopped.
   bool step() {
     take_progress();
     const auto now = SteadyClock::now();
-    if (phase_ == Phase::waiting && std::all_of(seen_.begin(), seen_.end(), [](bool s) { return s; })) {
-      phase_ = Phase::grace;
-      start_at_ = now + kStartGrace;
-    }
-    if (phase_ == Phase::grace && now >= start_at_) start(now);
+    // Readiness is exact: each process says ready once its writers have matched the readers it can
+    // count, and a reader that matches later (a second wake shard's Pose reader) still gets the
+    // samples it missed from the writer's history (per-tick topics are TRANSIENT_LOCAL: qos.cpp).
+    if (phase_ == Phase::waiting && std::all_of(seen_.begin(), seen_.end(), [](bool s) { return s; })) start(now);
     if (phase_ == Phase::running) {
       if (!check_peers(now)) return true;  // the runtime has failed the run
       release(now);
@@ -89,7 +91,6 @@ class ClockNode {
   }
 
   SteadyClock::time_point deadline() const {
-    if (phase_ == Phase::grace) return start_at_;
     if (phase_ == Phase::running && wall_) {
       if (next_tick_ < ticks_total_) return tick_time(next_tick_);
       return tick_time(ticks_total_ - 1) + kWallEndGrace;
@@ -120,6 +121,7 @@ class ClockNode {
       }
       const std::size_t i = it->second;
       heard_at_[i] = now;  // its repeats say it is there, whatever the value
+      waiting_for_[i] = p.waiting_for;
       if (p.tick_done > ticks_total_) {
         rt_.invalid().drop(Invalid::future_tick, dds::Topic::Progress, detail);
       } else if (p.tick_done < done_[i]) {
@@ -137,22 +139,60 @@ class ClockNode {
     wall_start_ = now;
     next_control_repeat_ = now + service::kRunControlRepeat;
     std::fill(heard_at_.begin(), heard_at_.end(), now);
+    progress_at_ = now;
   }
 
-  /// Repeats the start (everyone watches for it: service::kPeerSilence) and reports participants
-  /// whose Progress repeats stopped; false when that failed the run.
+  /// Repeats the start (everyone watches for it: service::kPeerSilence), notices participants
+  /// whose Progress repeats stopped (missing) or came back, and a run that stopped advancing with
+  /// everyone there (stalled); false when that failed the run.
   bool check_peers(SteadyClock::time_point now) {
     if (now >= next_control_repeat_) {
       control_.write({dds::run_command::start, ticks_total_ - 1});
       next_control_repeat_ = now + service::kRunControlRepeat;
     }
     for (std::size_t i = 0; i < expected_.size(); ++i) {
-      if (lost_[i] || now - heard_at_[i] <= service::kPeerSilence) continue;
-      lost_[i] = true;
-      rt_.peer_lost(expected_[i].name + " has been silent for " + std::to_string(service::kPeerSilence.count()) +
-                    " ms after the start (its process died or stopped answering)");
+      const auto silent = now - heard_at_[i];
+      const std::string& name = expected_[i].name;
+      if (lost_[i] && silent <= service::kPeerSilence) {
+        lost_[i] = false;
+        std::fprintf(stderr, "%s: %s is back; the run goes on\n", rt_.who().c_str(), name.c_str());
+      } else if (!lost_[i] && silent > service::kPeerSilence) {
+        lost_[i] = true;
+        if (wall_) {
+          rt_.peer_lost(name + " has been silent for " + std::to_string(service::kPeerSilence.count()) +
+                        " ms after the start (its process died or stopped answering)");
+        } else {
+          std::fprintf(stderr, "%s: %s is missing (silent for %lld ms: dead or frozen); no new tick until it is back, "
+                       "at most %.1f s\n", rt_.who().c_str(), name.c_str(),
+                       static_cast<long long>(service::kPeerSilence.count()), sc_.recovery.missing_timeout_s);
+        }
+      } else if (lost_[i] && !wall_ && silent > missing_timeout_) {
+        rt_.fail(name + " has been missing for " + params::format_double(sc_.recovery.missing_timeout_s) +
+                 " s (recovery.missing_timeout_s): its process died or hangs and did not come back; giving up");
+      }
     }
+    if (!wall_) check_stall(now);
     return rt_.state() != RunState::failed;
+  }
+
+  /// Lockstep: every participant is there but no tick got done for stall_timeout: fails the run,
+  /// naming what each participant behind waits for. A pause for a missing one is not a stall.
+  void check_stall(SteadyClock::time_point now) {
+    const std::uint64_t done = barrier_done();
+    if (done != progress_done_ || std::any_of(lost_.begin(), lost_.end(), [](bool l) { return l; })) {
+      progress_done_ = done;
+      progress_at_ = now;
+      return;
+    }
+    if (done >= ticks_total_ || now - progress_at_ <= stall_timeout_) return;
+    std::string who;
+    for (std::size_t i = 0; i < expected_.size(); ++i) {
+      if (waiting_for_[i].empty() || done_[i] > done) continue;
+      who += "; " + expected_[i].name + " (" + std::to_string(done_[i]) + " ticks done) waits for " + waiting_for_[i];
+    }
+    rt_.fail("the run stalled: no tick done for " + params::format_double(sc_.recovery.stall_timeout_s) +
+             " s (recovery.stall_timeout_s) with every participant there, at tick " + std::to_string(done) +
+             (who.empty() ? std::string("; nobody says what it waits for") : who) + "; giving up");
   }
 
   void publish_tick(std::uint64_t k) {
@@ -168,8 +208,8 @@ class ClockNode {
     if (wall_) {
       // Paced by the wall clock, no barrier; catch up at once if we were held up.
       while (until < ticks_total_ && tick_time(until) <= now) ++until;
-    } else {
-      // Tick k once every barrier participant has done k + 1 - W.
+    } else if (std::none_of(lost_.begin(), lost_.end(), [](bool l) { return l; })) {
+      // Tick k once every barrier participant has done k + 1 - W; none while one is missing.
       until = std::max(until, std::min(ticks_total_, barrier_done() + window_));
     }
     if (until > next_tick_) {
@@ -215,14 +255,18 @@ class ClockNode {
   std::vector<std::uint64_t> done_;
   std::vector<bool> seen_;
   std::vector<SteadyClock::time_point> heard_at_;  ///< when each participant's Progress last came
-  std::vector<bool> lost_;                         ///< reported as silent already
+  std::vector<bool> lost_;                         ///< silent for kPeerSilence: missing (lockstep)
+  std::vector<std::string> waiting_for_;           ///< what each said it waits for, last
+  SteadyClock::duration missing_timeout_;
+  SteadyClock::duration stall_timeout_;
+  std::uint64_t progress_done_ = 0;                ///< barrier_done() when last looked
+  SteadyClock::time_point progress_at_{};          ///< when it last changed (or a pause ended)
   service::ServiceRuntime rt_;
   dds::Writer<dds::ClockTick> tick_writer_;
   dds::Writer<dds::RunControl> control_;
   dds::Reader<dds::Progress> progress_in_;
   dds::ClockTick tick_;
   Phase phase_ = Phase::waiting;
-  SteadyClock::time_point start_at_{};
   SteadyClock::time_point wall_start_{};
   SteadyClock::time_point next_control_repeat_{};
   std::uint64_t next_tick_ = 0;

@@ -117,6 +117,23 @@ const params::Table<Scenario>& scenario_table() {
   return table;
 }
 
+const params::Table<RecoveryPolicy>& recovery_table() {
+  using R = params::Rows<RecoveryPolicy>;
+  using P = RecoveryPolicy;
+  static const params::Table<P> table({
+      R::word("restart", &P::restart, kRestartWords,
+              "on-failure: upwash-launch restarts a process that died (a signal or exit 1), and it resumes; never"),
+      R::integer("max_restarts", &P::max_restarts, 0, 100, "restarts allowed per process over the run"),
+      R::number("restart_backoff_s", &P::restart_backoff_s, "s", Bound::NonNegative,
+                "delay before a process's first restart; doubles with each further one"),
+      R::number("missing_timeout_s", &P::missing_timeout_s, "s", Bound::Positive,
+                "lockstep: a participant silent this long (dead or frozen) fails the run; until then the run pauses"),
+      R::number("stall_timeout_s", &P::stall_timeout_s, "s", Bound::Positive,
+                "lockstep: every participant alive but no tick done for this long fails the run, naming who holds it"),
+  });
+  return table;
+}
+
 const params::Table<LeaderSpec>& leader_table() {
   using R = params::Rows<LeaderSpec>;
   static const params::Table<LeaderSpec> table({
@@ -407,6 +424,9 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& source)
   Section wake = top.child("wake");
   aero::wake_options_table().read(sc.wake, wake);
   wake.finish();
+  Section recovery = top.child("recovery");
+  recovery_table().read(sc.recovery, recovery);
+  recovery.finish();
 
   read_leaders(sc, top);
   const YAML::Node followers = top.get("followers");
@@ -440,6 +460,7 @@ std::string to_yaml(const Scenario& sc) {
   std::string o = "# resolved by upwash: every default filled in; lengths in metres\n";
   o += block(scenario_table(), sc, "", false);
   o += "wake:\n" + block(aero::wake_options_table(), sc.wake, "  ", true);
+  o += "recovery:\n" + block(recovery_table(), sc.recovery, "  ", true);
   o += "leaders:\n";
   for (const LeaderSpec& l : sc.leaders) o += "  - " + block(leader_table(), l, "    ", false).substr(4);
   o += "followers:\n";
@@ -461,13 +482,15 @@ std::vector<params::ParameterSet> parameter_sets() {
       {"(top level)", "the run; also `description` (free text, ignored)", scenario_table().describe(Scenario{})},
       {"wake", "the wake model (also `--set` of `upwash-lab wake` and `map`)",
        aero::wake_options_table().describe(aero::WakeOptions{})},
+      {"recovery", "what a distributed run does when a process dies or hangs (docs/PROTOCOL.md, Faults)",
+       recovery_table().describe(RecoveryPolicy{})},
       {"leaders[]", "each leader (or `leader:`, one mapping, for a single leader)", leader_table().describe(LeaderSpec{})},
       {"followers[]", "each follower; also `controller` and the sections below",
        follower_table().describe(FollowerSpec{})},
   };
   std::vector<std::string> words;
   for (const esc::ControllerType& type : esc::controller_types()) words.push_back(type.word);
-  sets[3].rows.push_back({"controller", "", esc::controller_types().front().word, params::join(words, "|"),
+  sets.back().rows.push_back({"controller", "", esc::controller_types().front().word, params::join(words, "|"),
                           "which controller flies; each has its section of parameters below"});
   for (const esc::ControllerType& type : esc::controller_types())
     sets.push_back({"followers[]." + type.word, type.title, type.describe()});

@@ -34,6 +34,15 @@ struct TopicRow {
   bool per_tick;               // published once per tick per instance: deadline applies
 };
 
+// Per-tick data is TRANSIENT_LOCAL at its KEEP_LAST depth: a reader that
+// matches late still gets the writer's recent samples. That makes readiness
+// exact for readers no writer can count (a second wake shard's Pose reader:
+// without it a Pose(0) written before that match was lost and the run hung,
+// the old two-shards flake) and lets a restarted process pick up what its
+// live peers wrote while it was down (docs/PROTOCOL.md, "Faults"). The clock's
+// window keeps every writer within kTickHistoryDepth ticks of the slowest
+// reader, so the depth always still holds what a late reader needs. It costs
+// nothing per sample: a reliable writer keeps that history anyway.
 // All topics are RELIABLE: lockstep (DESIGN.md section 3) computes tick k only
 // once every input tagged k is there, so one lost sample stalls the run rather
 // than degrading it. Liveliness is AUTOMATIC with the deployment's lease
@@ -46,35 +55,34 @@ constexpr std::array<TopicRow, kTopicCount> kTopicTable = {{
     // only the latest description of an aircraft matters. Not periodic.
     {Topic::AircraftInfo, "upwash/AircraftInfo", "upwash::msg::AircraftInfo", true, Reliability::reliable,
      Durability::transient_local, 1, false},
-    // Every aircraft's pose every tick. VOLATILE: a late joiner needs current
-    // poses, not history. Depth kPerTickHistoryDepth per aircraft (64 ms at
-    // 1 kHz): a reader that falls further behind one aircraft loses a sample,
-    // which then shows in sample_lost_count.
-    {Topic::Pose, "upwash/Pose", "upwash::msg::Pose", true, Reliability::reliable, Durability::volatile_,
+    // Every aircraft's pose every tick. Depth kPerTickHistoryDepth per
+    // aircraft (64 ms at 1 kHz): a reader that falls further behind one aircraft
+    // loses a sample, which then shows in sample_lost_count.
+    {Topic::Pose, "upwash/Pose", "upwash::msg::Pose", true, Reliability::reliable, Durability::transient_local,
      kPerTickHistoryDepth, true},
     // A follower's drag request. Keyed by follower so that one follower's
     // requests can never displace another's (KEEP_LAST depth counts per
     // instance). Depth 16: a follower has one request per tick outstanding,
     // plus its resends.
     {Topic::DragRequest, "upwash/DragRequest", "upwash::msg::DragRequest", true, Reliability::reliable,
-     Durability::volatile_, 16, true},
+     Durability::transient_local, 16, true},
     // The wake-field service's reply, written into the asking follower's
     // partition (reply_partition()) so that it is not fanned out to every
     // client. Keyed and sized like the request it answers.
-    {Topic::DragReply, "upwash/DragReply", "upwash::msg::DragReply", true, Reliability::reliable, Durability::volatile_,
-     16, true},
+    {Topic::DragReply, "upwash/DragReply", "upwash::msg::DragReply", true, Reliability::reliable,
+     Durability::transient_local, 16, true},
     // A follower's drag measurement, the ESC's input, every tick. Depth as Pose.
     {Topic::DragSample, "upwash/DragSample", "upwash::msg::DragSample", true, Reliability::reliable,
-     Durability::volatile_, kPerTickHistoryDepth, true},
+     Durability::transient_local, kPerTickHistoryDepth, true},
     // The ESC's command for one tick; a lost command stalls its follower.
     // Depth 16: the ESC is at most a tick or two ahead of its aircraft.
     {Topic::EscCommand, "upwash/EscCommand", "upwash::msg::EscCommand", true, Reliability::reliable,
-     Durability::volatile_, 16, true},
+     Durability::transient_local, 16, true},
     // The ESC's estimates, for the record only; still RELIABLE so the
     // recorder's table is complete and comparable with the in-process run.
     // Depth as Pose, for a recorder that falls behind while writing files.
-    {Topic::EscState, "upwash/EscState", "upwash::msg::EscState", true, Reliability::reliable, Durability::volatile_,
-     kPerTickHistoryDepth, true},
+    {Topic::EscState, "upwash/EscState", "upwash::msg::EscState", true, Reliability::reliable,
+     Durability::transient_local, kPerTickHistoryDepth, true},
     // The lockstep clock (one writer, no key). TRANSIENT_LOCAL so a process
     // that joins late gets the current tick at once instead of waiting for the
     // next one (it drops the older ones as ticks from the past). Depth
@@ -84,7 +92,9 @@ constexpr std::array<TopicRow, kTopicCount> kTopicTable = {{
      Durability::transient_local, kTickHistoryDepth, true},
     // "I finished tick k", one instance per participant. The clock advances
     // only when every participant has reported, so a lost report stalls the
-    // run. Depth 16 per participant.
+    // run. Depth 16 per participant. VOLATILE: every participant repeats its
+    // latest Progress every 50 ms, so a late reader (a restarted clock) learns
+    // it at once without history.
     {Topic::Progress, "upwash/Progress", "upwash::msg::Progress", true, Reliability::reliable, Durability::volatile_,
      16, true},
     // Start or stop the run (no key). The latest command is the state of the

@@ -33,7 +33,14 @@ void ProgressReporter::advance(std::uint64_t tick_done, SteadyClock::time_point 
 
 void ProgressReporter::publish_due(SteadyClock::time_point now) {
   if (!published_) return;
-  if ((held_back_ && now >= held_since_ + kProgressFlush) || now >= last_ + kProgressRepeat) write(now);
+  if (held_back_ && now >= held_since_ + kProgressFlush) {
+    write(now);
+  } else if (now >= last_ + kProgressRepeat) {
+    latest_.waiting_for = wait_reason_ ? wait_reason_() : std::string();
+    if (latest_.waiting_for.size() > dds::kMaxWaitReasonLength) latest_.waiting_for.resize(dds::kMaxWaitReasonLength);
+    write(now);
+    latest_.waiting_for.clear();
+  }
 }
 
 SteadyClock::time_point ProgressReporter::next_due() const noexcept {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdio>
 
+#include "upwash/params/numbers.hpp"
 #include "upwash/service/shutdown.hpp"
 
 namespace upwash::service {
@@ -140,15 +141,32 @@ void ServiceRuntime::housekeeping(SteadyClock::time_point now) {
       if (state_ == RunState::running) state_ = RunState::stopped;
     }
   }
-  if (started_ && state_ == RunState::running && now - last_run_control_ > kPeerSilence)
-    peer_lost("heard nothing from the clock for " + std::to_string(kPeerSilence.count()) +
-              " ms after the start (its process died or stopped answering)");
+  if (!started_ || state_ != RunState::running) return;
+  const auto silent = now - last_run_control_;
+  if (context_.scenario.clock == config::ClockMode::Wall) {
+    if (silent > kPeerSilence)
+      peer_lost("heard nothing from the clock for " + std::to_string(kPeerSilence.count()) +
+                " ms after the start (its process died or stopped answering)");
+    return;
+  }
+  // Lockstep: a missing clock pauses the run (nothing is released without it) until it is back,
+  // restarted, or recovery.missing_timeout_s has passed, like any missing participant.
+  const double missing_timeout_s = context_.scenario.recovery.missing_timeout_s;
+  if (silent > std::chrono::duration<double>(missing_timeout_s)) {
+    fail("heard nothing from the clock for " + params::format_double(missing_timeout_s) +
+         " s after the start (recovery.missing_timeout_s: it died or hangs and did not come back); giving up");
+  } else if (silent > kPeerSilence && !clock_missing_) {
+    clock_missing_ = true;
+    std::fprintf(stderr, "%s: heard nothing from the clock for %lld ms; waiting for it, at most %.1f s\n", who_.c_str(),
+                 static_cast<long long>(kPeerSilence.count()), missing_timeout_s);
+  } else if (silent <= kPeerSilence && clock_missing_) {
+    clock_missing_ = false;
+    std::fprintf(stderr, "%s: the clock is back\n", who_.c_str());
+  }
 }
 
 void ServiceRuntime::peer_lost(const std::string& what) {
-  if (context_.scenario.clock == config::ClockMode::Lockstep) {
-    fail(what + "; giving up");
-  } else if (!peer_loss_noted_) {
+  if (!peer_loss_noted_) {
     std::fprintf(stderr, "%s: %s; going on\n", who_.c_str(), what.c_str());
     peer_loss_noted_ = true;
   }

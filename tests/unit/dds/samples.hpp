@@ -84,7 +84,9 @@ template <>
 inline Progress make_sample<Progress>(int s) {
   std::string name = "esc/" + id(s);
   if (s == 0) name.resize(kMaxParticipantNameLength, 'p');
-  return {name, tick(s)};
+  std::string waiting_for = "EscCommand(" + id(s) + ", tick 1)";
+  if (s == 0) waiting_for.resize(kMaxWaitReasonLength, 'w');
+  return {name, tick(s), waiting_for};
 }
 template <>
 inline RunControl make_sample<RunControl>(int s) {

@@ -44,8 +44,23 @@ TEST(Qos, EveryTopicIsReliableKeepLastWithRoomForManyAircraft) {
 TEST(Qos, TheFormationAndTheRunStateReachLateJoiners) {
   EXPECT_EQ(topic_qos(Topic::AircraftInfo, {}).durability, Durability::transient_local);
   EXPECT_EQ(topic_qos(Topic::RunControl, {}).durability, Durability::transient_local);
-  EXPECT_EQ(topic_qos(Topic::Pose, {}).durability, Durability::volatile_);
-  EXPECT_EQ(topic_qos(Topic::DragRequest, {}).durability, Durability::volatile_);
+}
+
+TEST(Qos, PerTickDataReachesLateAndRestartedReadersFromHistory) {
+  // Every per-tick topic but Progress (repeated every 50 ms instead): docs/PROTOCOL.md, Faults.
+  for (Topic topic : kAllTopics) {
+    const TopicQos qos = topic_qos(topic, {});
+    if (topic == Topic::Progress) {
+      EXPECT_EQ(qos.durability, Durability::volatile_);
+    } else {
+      EXPECT_EQ(qos.durability, Durability::transient_local) << topic_name(topic);
+      // The clock's window never lets a writer get further ahead of a reader than its Tick depth
+      // (AircraftInfo and RunControl are states, not streams: their latest sample is all).
+      if (topic != Topic::AircraftInfo && topic != Topic::RunControl) {
+        EXPECT_GE(qos.history_depth, kTickHistoryDepth) << topic_name(topic);
+      }
+    }
+  }
 }
 
 TEST(Qos, RequestTopicsAreKeyedByFollower) {

@@ -47,7 +47,8 @@ TEST(RoundTrip, StringsLongerThanTheirWireBoundAreRefused) {
   EXPECT_NO_THROW(poses.write(pose));
 
   Writer<Progress> progress(participant);
-  EXPECT_THROW(progress.write({std::string(kMaxParticipantNameLength + 1, 'p'), 1}), Error);
+  EXPECT_THROW(progress.write({std::string(kMaxParticipantNameLength + 1, 'p'), 1, ""}), Error);
+  EXPECT_THROW(progress.write({"esc/f", 1, std::string(kMaxWaitReasonLength + 1, 'w')}), Error);
   Writer<AircraftInfo> infos(participant);
   AircraftInfo info = make_sample<AircraftInfo>(1);
   info.leader_id = std::string(kMaxAircraftIdLength + 1, 'l');

@@ -162,30 +162,43 @@ TEST(EscProcess, StepsLikeTheInProcessControllerDropsInvalidSamplesAndStopsOnSig
 namespace upwash::service {
 namespace {
 
-TEST(PeerSilence, AServiceGivesUpWhenTheClockFallsSilentAfterTheStart) {
-  const config::Scenario sc = config::paper_single_scenario();
+TEST(PeerSilence, ALockstepServiceWaitsForAMissingClockThenGivesUp) {
+  config::Scenario sc = config::paper_single_scenario();
+  sc.recovery.missing_timeout_s = 2.5;
+  const ScenarioFile file(config::to_yaml(sc));
   const config::FollowerSpec& f = sc.followers.front();
   constexpr int kDomain = 22;
-  Child esc(UPWASH_ESC, {"--scenario", scenario().str(), "--domain", std::to_string(kDomain), "--id", f.id});
+  Child esc(UPWASH_ESC, {"--scenario", file.str(), "--domain", std::to_string(kDomain), "--id", f.id});
   EscPeers peers(kDomain, f.id);
   dds::Writer<dds::RunControl> control(peers.test);  // playing the clock
   ASSERT_FALSE(take_until(peers.progress, 1, 20s).empty()) << "upwash-esc never said ready: " << esc.err();
+  auto play_clock_for = [&](std::chrono::milliseconds span) {
+    const auto until = SteadyClock::now() + span;
+    while (SteadyClock::now() < until) {
+      control.write({dds::run_command::start, sc.ticks() - 1});
+      std::this_thread::sleep_for(kRunControlRepeat);
+    }
+  };
 
   // The clock repeats the start: the ESC goes on.
-  const auto repeat_until = SteadyClock::now() + 2 * kPeerSilence;
-  while (SteadyClock::now() < repeat_until) {
-    control.write({dds::run_command::start, sc.ticks() - 1});
-    std::this_thread::sleep_for(kRunControlRepeat);
-  }
+  play_clock_for(2 * kPeerSilence);
   EXPECT_FALSE(esc.wait(10ms).has_value()) << "gave up while the clock was there: " << esc.err();
 
-  // The clock falls silent: the ESC fails the lockstep run on its own.
+  // The clock is missing for less than recovery.missing_timeout_s (a restart): the ESC waits.
+  std::this_thread::sleep_for(kPeerSilence + 500ms);
+  EXPECT_FALSE(esc.wait(10ms).has_value()) << "gave up on a clock missing for 1.5 s: " << esc.err();
+  play_clock_for(2 * kPeerSilence);
+  EXPECT_FALSE(esc.wait(10ms).has_value()) << esc.err();
+  EXPECT_NE(esc.err().find("waiting for it, at most 2.5 s"), std::string::npos) << esc.err();
+  EXPECT_NE(esc.err().find("the clock is back"), std::string::npos) << esc.err();
+
+  // The clock falls silent for good: the ESC fails the lockstep run after the timeout.
   const auto silent_from = SteadyClock::now();
-  const std::optional<int> code = esc.wait(5s);
-  ASSERT_TRUE(code.has_value()) << "still running 5 s after the clock went silent";
+  const std::optional<int> code = esc.wait(8s);
+  ASSERT_TRUE(code.has_value()) << "still running 8 s after the clock went silent";
   EXPECT_EQ(*code, 1);
-  EXPECT_GE(SteadyClock::now() - silent_from, kPeerSilence - kRunControlRepeat);
-  EXPECT_NE(esc.err().find("heard nothing from the clock"), std::string::npos) << esc.err();
+  EXPECT_GE(SteadyClock::now() - silent_from, 2500ms - kRunControlRepeat);
+  EXPECT_NE(esc.err().find("heard nothing from the clock for 2.5"), std::string::npos) << esc.err();
 }
 
 }  // namespace

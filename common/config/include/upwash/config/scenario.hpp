@@ -21,6 +21,7 @@ namespace upwash::config {
 enum class ClockMode { Lockstep, Wall };
 enum class AutopilotKind { Ideal, SecondOrder };
 enum class PathKind { Straight, Meander };
+enum class RestartPolicy { Never, OnFailure };
 
 /// Each enum's words in scenario files (the controllers' words are their registration: esc/controllers.hpp).
 inline constexpr std::array<params::Word<ClockMode>, 2> kClockWords{
@@ -29,6 +30,17 @@ inline constexpr std::array<params::Word<AutopilotKind>, 2> kAutopilotWords{
     {{"ideal", AutopilotKind::Ideal}, {"second-order", AutopilotKind::SecondOrder}}};
 inline constexpr std::array<params::Word<PathKind>, 2> kPathWords{
     {{"straight", PathKind::Straight}, {"meander", PathKind::Meander}}};
+inline constexpr std::array<params::Word<RestartPolicy>, 2> kRestartWords{
+    {{"never", RestartPolicy::Never}, {"on-failure", RestartPolicy::OnFailure}}};
+
+/// What a distributed run does when one of its processes dies or hangs (docs/PROTOCOL.md, "Faults").
+struct RecoveryPolicy {
+  RestartPolicy restart = RestartPolicy::OnFailure;  ///< upwash-launch restarts a process that died
+  int max_restarts = 3;                              ///< per process, over the run
+  double restart_backoff_s = 0.5;                    ///< first restart's delay; doubles with each [s]
+  double missing_timeout_s = 10.0;  ///< lockstep: a silent participant pauses the run this long, then fails it [s]
+  double stall_timeout_s = 5.0;     ///< lockstep: everyone alive but no tick done for this long fails the run [s]
+};
 
 /// A leader: an aircraft that flies its own path.
 struct LeaderSpec {
@@ -65,6 +77,7 @@ struct Scenario {
   std::uint64_t seed = 1;
   double converge_radius_b = 0.02;  ///< "converged" = within this many spans of the optimum, and stays
   aero::WakeOptions wake;
+  RecoveryPolicy recovery;
   std::vector<LeaderSpec> leaders;  ///< at least one
   std::vector<FollowerSpec> followers;
 

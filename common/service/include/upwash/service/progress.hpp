@@ -3,6 +3,7 @@
 
 #include <chrono>
 #include <cstdint>
+#include <functional>
 #include <string>
 
 #include "upwash/dds/messages.hpp"
@@ -47,9 +48,14 @@ class ProgressReporter {
   [[nodiscard]] std::uint64_t tick_done() const noexcept { return latest_.tick_done; }
   /// The latest tick_done actually published.
   [[nodiscard]] std::uint64_t published() const noexcept { return published_value_; }
+  /// What the participant waits for, in words ("" = nothing): called for each repeat only (a
+  /// participant that repeats is waiting), never on the per-tick path, so it may build a string.
+  using WaitReason = std::function<std::string()>;
+  void describe_wait(WaitReason reason) { wait_reason_ = std::move(reason); }
 
  private:
   void write(SteadyClock::time_point now);
+  WaitReason wait_reason_;
 
   dds::Writer<dds::Progress> writer_;
   dds::Progress latest_;

@@ -84,10 +84,10 @@ class ServiceRuntime {
   void require_matched(const dds::WriterBase& writer, int readers);
   /// Before ready, `reader` must have matched at least `writers` writers.
   void require_matched(const dds::ReaderBase& reader, int writers);
-  /// A peer was lost after the start (`what` says which): fails a lockstep run (exit 1), which
-  /// cannot go on without it; in a wall-clock run it is logged once and the run goes on (the
-  /// missing inputs are the fail-safe's business). The runtime calls it itself when the clock has
-  /// been silent for kPeerSilence; the clock calls it for the other participants.
+  /// Wall clock: a peer was lost after the start (`what` says which): logged once, and the run
+  /// goes on (the missing inputs are the fail-safe's business). The runtime calls it itself when
+  /// the clock has been silent for kPeerSilence; the clock calls it for the other participants.
+  /// (Lockstep pauses for a missing peer instead and fails after recovery.missing_timeout_s.)
   void peer_lost(const std::string& what);
 
   /// Waits until every require_matched() holds (logging what is missing every few seconds), then
@@ -146,6 +146,7 @@ class ServiceRuntime {
   SteadyClock::time_point next_housekeeping_{};
   SteadyClock::time_point last_run_control_{};  ///< when RunControl was last heard
   bool peer_loss_noted_ = false;
+  bool clock_missing_ = false;  ///< lockstep: the clock has been silent for kPeerSilence
 };
 
 }  // namespace upwash::service
