@@ -1,9 +1,12 @@
 #include "esc_node.hpp"
 
+#include <array>
+#include <cstdio>
 #include <memory>
 
 #include "upwash/dds/dds.hpp"
 #include "upwash/service/checks.hpp"
+#include "upwash/service/journal.hpp"
 #include "upwash/service/names.hpp"
 #include "upwash/service/runtime.hpp"
 #include "upwash/service/wire_adapter.hpp"
@@ -13,6 +16,12 @@ namespace upwash::esc_service {
 namespace {
 
 using service::Invalid;
+
+/// One journal record: a sample the controller stepped on (the tick and the step's input).
+struct StepRecord {
+  std::uint64_t tick;
+  double t_s, rel_y_m, rel_z_m, cost;
+};
 
 /// On DragSample(ID, k): one controller step, then EscCommand(ID, k + 1) and EscState(ID, k).
 class EscNode {
@@ -26,16 +35,28 @@ class EscNode {
         rt_(ctx, service::esc_name(sc_.followers[follower].id)),
         commands_(rt_.participant(), dds::EndpointOptions{service::follower_partition(sc_.followers[follower].id)}),
         states_(rt_.participant()),
-        samples_(rt_.participant(), dds::EndpointOptions{service::follower_partition(sc_.followers[follower].id)}) {
+        samples_(rt_.participant(), dds::EndpointOptions{service::follower_partition(sc_.followers[follower].id)}),
+        journal_(ctx, rt_.name()) {
     rt_.require_matched(commands_, 2);  // our follower and the recorder
     rt_.require_matched(states_, 1);    // the recorder
     rt_.step_on(samples_);
     command_.follower_id = state_.follower_id = sc_.followers[follower].id;
+    resume();
+    rt_.progress().describe_wait([this] {
+      return next_ < sc_.ticks() ? "DragSample(" + command_.follower_id + ", tick " + std::to_string(next_) + ")" : "";
+    });
   }
 
   /// Steps the controller for every valid sample of its follower until the run stops.
   int run() {
     if (!rt_.announce_ready()) return rt_.exit_code();
+    // Resumed: our history died with us, so a reader that died with us too (our follower, the
+    // recorder) would never get the recent commands and states: published again (readers drop
+    // the repeats).
+    for (std::uint64_t k = next_ - std::min<std::uint64_t>(next_, recent_.size()); k < next_; ++k) {
+      commands_.write(recent_[k % recent_.size()].command);
+      states_.write(recent_[k % recent_.size()].state);
+    }
     rt_.run([this] {
       samples_.take_each([this](const dds::DragSample& s) { on_sample(s); });
       return true;
@@ -44,6 +65,25 @@ class EscNode {
   }
 
  private:
+  /// A restart: steps the controller through every journalled sample again (the outputs were
+  /// published then), so that estimate, covariance, counters, dither phase and last command are
+  /// exactly as they were; the next sample comes from the follower's history.
+  void resume() {
+    for (const StepRecord& r : journal_.replay()) {
+      Republished& out = recent_[r.tick % recent_.size()];
+      out.command = command_;
+      out.command.tick = r.tick + 1;
+      service::to_message(seeker_->step({r.t_s, Eigen::Vector2d(r.rel_y_m, r.rel_z_m), r.cost}), out.command);
+      out.state = state_;
+      out.state.tick = r.tick;
+      service::to_message(seeker_->estimate(), out.state);
+      next_ = r.tick + 1;
+    }
+    journal_.release_replay();
+    rt_.progress().set(next_);
+    if (next_ > 0) std::fprintf(stderr, "%s: resumed at tick %llu\n", rt_.who().c_str(), static_cast<unsigned long long>(next_));
+  }
+
   void on_sample(const dds::DragSample& s) {
     const int f = index_.find_follower(s.follower_id);
     const auto detail = [&] { return s.follower_id + " tick " + std::to_string(s.tick); };
@@ -66,6 +106,9 @@ class EscNode {
     service::to_message(seeker_->estimate(), state_);
     states_.write(state_);
     next_ = s.tick + 1;
+    // After publishing: a kill in between makes the restart step this sample again (same bits)
+    // and publish its command a second time, which the follower drops as a repeat.
+    journal_.append({s.tick, sample.t_s, sample.position_m.x(), sample.position_m.y(), sample.cost});
     rt_.progress().set(next_);  // not in the clock's barrier: carried by the repeats only
   }
 
@@ -78,8 +121,14 @@ class EscNode {
   dds::Writer<dds::EscCommand> commands_;
   dds::Writer<dds::EscState> states_;
   dds::Reader<dds::DragSample> samples_;
+  service::JournalOf<StepRecord> journal_;
   dds::EscCommand command_;
   dds::EscState state_;
+  struct Republished {
+    dds::EscCommand command;
+    dds::EscState state;
+  };
+  std::array<Republished, dds::kTickHistoryDepth> recent_{};  ///< a resume's last steps, by tick
   std::uint64_t next_ = 0;
 };
 

@@ -4,6 +4,7 @@
 #include "upwash/dds/participant.hpp"
 #include "upwash/service/names.hpp"
 #include "upwash/program/paths.hpp"
+#include "upwash/service/cli.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -54,7 +55,8 @@ void start(ChildProcess& child, const std::filesystem::path& log, int pipe_write
   const pid_t pid = fork();
   if (pid < 0) throw std::runtime_error("fork failed: " + std::string(std::strerror(errno)));
   if (pid == 0) {
-    const int fd = open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    // A restarted process appends to its predecessor's log.
+    const int fd = open(log.c_str(), O_WRONLY | O_CREAT | (child.restarts > 0 ? O_APPEND : O_TRUNC), 0644);
     const int devnull = open("/dev/null", O_RDONLY);
     if (fd >= 0) {
       dup2(pipe_write >= 0 ? pipe_write : fd, STDOUT_FILENO);
@@ -174,6 +176,8 @@ class ClockOutput {
 
   /// Ends the progress line.
   void finish() { progress_.finish(); }
+  /// The ticks done as last reported.
+  [[nodiscard]] unsigned long done_ticks() const noexcept { return done_ticks_; }
   /// "tick DONE/TICKS" as last reported.
   [[nodiscard]] std::string ticks_text() const {
     return "tick " + std::to_string(done_ticks_) + "/" + std::to_string(total_ticks_);
@@ -197,6 +201,9 @@ LaunchOptions resolve_options(const LaunchOptions& given) {
   if (o.domain_id < 0) o.domain_id = 10 + static_cast<int>(getpid() % 200);
   o.scenario_path = std::filesystem::absolute(o.scenario_path).string();
   std::filesystem::create_directories(o.out_dir / "logs");
+  // A new run: no process may resume from an earlier run's journals in the same folder.
+  std::filesystem::remove_all(o.out_dir / "state");
+  std::filesystem::create_directories(o.out_dir / "state");
   return o;
 }
 
@@ -207,6 +214,10 @@ void check_plan(const std::vector<ChildProcess>& children, const LaunchOptions& 
   };
   for (const auto& [name, unused] : o.late_s)
     if (find(name) == children.end()) throw std::invalid_argument("--late " + name + ": no such process in this run");
+  for (const auto& [name, unused] : o.kill_at)
+    if (find(name) == children.end()) throw std::invalid_argument("--kill " + name + ": no such process in this run");
+  for (const auto& [name, unused] : o.freeze_at)
+    if (find(name) == children.end()) throw std::invalid_argument("--freeze " + name + ": no such process in this run");
   for (const auto& [name, unused] : o.faults) {
     const auto it = find(name);
     if (it == children.end() || it->program != service::Program::uav)
@@ -234,9 +245,34 @@ void start_due(std::vector<ChildProcess>& children, const std::filesystem::path&
       start(c, logs / log_name(c.name), c.program == service::Program::clock ? clock_stdout : -1);
 }
 
-/// Reaps what has ended; returns why the run failed ("" if nothing failed) and sets `all_done`
-/// when every child has been started and has exited.
-std::string check_children(std::vector<ChildProcess>& children, bool& all_done) {
+/// Whether the recovery policy restarts a process that ended with `exit_code`: one killed by a
+/// signal or failed at run time (1), not one refused its arguments (2) or fatally failed (3: a
+/// full disk, a state it cannot resume), which would only fail again.
+bool restartable(const config::RecoveryPolicy& policy, const ChildProcess& c) {
+  const bool died = c.exit_code >= 128 || c.exit_code == service::kExitFailure;
+  return policy.restart == config::RestartPolicy::OnFailure && died && c.restarts < policy.max_restarts;
+}
+
+/// The command line of a restart: the same, without a test's injected --fault (it was injected
+/// once), plus --resume.
+std::vector<std::string> restart_argv(const std::vector<std::string>& argv) {
+  std::vector<std::string> out;
+  for (std::size_t i = 0; i < argv.size(); ++i) {
+    if (argv[i] == "--fault" && i + 1 < argv.size()) {
+      ++i;
+      continue;
+    }
+    if (argv[i] != "--resume") out.push_back(argv[i]);
+  }
+  out.push_back("--resume");
+  return out;
+}
+
+/// Reaps what has ended and restarts what the recovery policy restarts; returns why the run
+/// failed ("" if nothing failed) and sets `all_done` when every child has been started and has
+/// exited.
+std::string check_children(std::vector<ChildProcess>& children, const config::RecoveryPolicy& policy,
+                           unsigned long tick, double now_s, bool& all_done) {
   std::string failure;
   all_done = true;
   for (ChildProcess& c : children) {
@@ -244,20 +280,82 @@ std::string check_children(std::vector<ChildProcess>& children, bool& all_done) 
       all_done = false;
       continue;
     }
-    reap(c, false);
+    if (!c.finished && reap(c, false) && c.exit_code != 0) {
+      c.deaths.push_back({tick, c.exit_code, now_s});
+      std::fprintf(stderr, "[launch] %s (pid %d) %s at tick %lu\n", c.name.c_str(), static_cast<int>(c.pid),
+                   describe_status(c.exit_code).c_str(), tick);
+      if (restartable(policy, c)) {
+        const double backoff_s = policy.restart_backoff_s * static_cast<double>(1 << c.restarts);
+        ++c.restarts;
+        std::fprintf(stderr, "[launch] restarting %s (%d of %d) in %.2f s, resuming from its state\n",
+                     c.name.c_str(), c.restarts, policy.max_restarts, backoff_s);
+        c.argv = restart_argv(c.argv);
+        c.start_delay_s = now_s + backoff_s;
+        c.pid = -1;
+        c.finished = false;
+        all_done = false;
+        continue;
+      }
+    }
     all_done &= c.finished;
     if (c.finished && c.exit_code != 0 && failure.empty())
-      failure = c.name + " (pid " + std::to_string(c.pid) + ") failed: " + describe_status(c.exit_code);
+      failure = c.name + " (pid " + std::to_string(c.pid) + ") failed: " + describe_status(c.exit_code) +
+                (c.restarts > 0 ? " after " + std::to_string(c.restarts) + " restarts" : "");
   }
   return failure;
 }
 
+/// The tests' signals (--kill, --freeze): each sent once, to our own child by its pid, at the
+/// first progress report at or after its tick.
+class TestSignals {
+ public:
+  explicit TestSignals(const LaunchOptions& o) {
+    for (const auto& [name, tick] : o.kill_at) plan_.push_back({name, tick, SIGKILL, 0.0});
+    for (const auto& [name, freeze] : o.freeze_at) plan_.push_back({name, freeze.first, SIGSTOP, freeze.second});
+  }
+  void send_due(std::vector<ChildProcess>& children, unsigned long tick, double now_s) {
+    for (Planned& p : plan_) {
+      ChildProcess* c = find(children, p.name);
+      if (!c || c->pid <= 0 || c->finished) continue;
+      if (!p.sent && tick >= p.tick) {
+        std::fprintf(stderr, "[launch] test: %s to %s (pid %d) at tick %lu\n", strsignal(p.signal), p.name.c_str(),
+                     static_cast<int>(c->pid), tick);
+        kill(c->pid, p.signal);
+        p.sent = true;
+        p.sent_at_s = now_s;
+      } else if (p.sent && p.signal == SIGSTOP && !p.continued && now_s >= p.sent_at_s + p.freeze_s) {
+        kill(c->pid, SIGCONT);
+        p.continued = true;
+        std::fprintf(stderr, "[launch] test: SIGCONT to %s (pid %d)\n", p.name.c_str(), static_cast<int>(c->pid));
+      }
+    }
+  }
+
+ private:
+  struct Planned {
+    std::string name;
+    unsigned long tick;
+    int signal;
+    double freeze_s;
+    bool sent = false, continued = false;
+    double sent_at_s = 0.0;
+  };
+  static ChildProcess* find(std::vector<ChildProcess>& children, const std::string& name) {
+    for (ChildProcess& c : children)
+      if (c.name == name) return &c;
+    return nullptr;
+  }
+  std::vector<Planned> plan_;
+};
+
 /// Starts the children as their delays pass and watches them until every one has exited 0, one
 /// has failed, a signal came or `timeout_s` passed since `t0`; then stops the rest. Returns ""
 /// or why the run failed.
-std::string supervise(std::vector<ChildProcess>& children, const std::filesystem::path& logs, double timeout_s,
-                      unsigned long total_ticks, Clock::time_point t0) {
-  ClockOutput clock(logs / "clock.stdout.log", total_ticks);
+std::string supervise(std::vector<ChildProcess>& children, const LaunchOptions& o, const config::Scenario& sc,
+                      double timeout_s, Clock::time_point t0) {
+  const std::filesystem::path logs = o.out_dir / "logs";
+  ClockOutput clock(logs / "clock.stdout.log", sc.ticks());
+  TestSignals test_signals(o);
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
   std::signal(SIGPIPE, SIG_IGN);
@@ -265,8 +363,9 @@ std::string supervise(std::vector<ChildProcess>& children, const std::filesystem
   for (;;) {
     start_due(children, logs, clock.write_end(), seconds_since(t0));
     clock.read(100, t0);
+    test_signals.send_due(children, clock.done_ticks(), seconds_since(t0));
     bool all_done = false;
-    failure = check_children(children, all_done);
+    failure = check_children(children, sc.recovery, clock.done_ticks(), seconds_since(t0), all_done);
     if (!failure.empty() || all_done) break;
     if (g_stop_signal) {
       failure = std::string("interrupted by ") + strsignal(g_stop_signal);
@@ -296,8 +395,19 @@ int collect(const std::vector<ChildProcess>& children, const LaunchOptions& o, C
   summary["domain"] = o.domain_id;
   summary["wall_s"] = seconds_since(t0);
   summary["processes"] = nlohmann::json::array();
-  for (const ChildProcess& c : children)
-    summary["processes"].push_back({{"name", c.name}, {"pid", c.pid}, {"exit_code", c.exit_code}});
+  for (const ChildProcess& c : children) {
+    nlohmann::json deaths = nlohmann::json::array();
+    for (const Death& d : c.deaths) {
+      nlohmann::json death{{"tick", d.tick}, {"at_s", d.at_s}, {"exit_code", d.exit_code}};
+      if (d.exit_code >= 128) death["signal"] = strsignal(d.exit_code - 128);
+      deaths.push_back(death);
+    }
+    summary["processes"].push_back({{"name", c.name},
+                                    {"pid", c.pid},
+                                    {"exit_code", c.exit_code},
+                                    {"restarts", c.restarts},
+                                    {"deaths", deaths}});
+  }
   std::ofstream(summary_path) << summary.dump(2) << "\n";
   std::fprintf(stderr, "[launch] done in %.1f s, every process exited 0\n", seconds_since(t0));
   print_summary_table(summary);
@@ -322,7 +432,7 @@ std::vector<ChildProcess> plan_processes(const config::Scenario& sc, const Launc
   for (service::ProcessSpec& p : service::process_table(sc, shard_count(sc, o))) {
     ChildProcess c;
     c.argv = {(bin / service::executable_name(p.program)).string(), "--scenario", o.scenario_path, "--domain",
-              std::to_string(o.domain_id)};
+              std::to_string(o.domain_id), "--state-dir", (o.out_dir / "state").string()};
     c.argv.insert(c.argv.end(), p.arguments.begin(), p.arguments.end());
     if (p.program == service::Program::recorder) c.argv.insert(c.argv.end(), {"--out", o.out_dir.string()});
     if (auto it = o.faults.find(p.name); it != o.faults.end()) c.argv.insert(c.argv.end(), {"--fault", it->second});
@@ -345,7 +455,7 @@ int run_launch(const LaunchOptions& given) {
                sc.name.c_str(), children.size(), shard_count(sc, o), o.domain_id, std::string(dds::vendor_name()).c_str(), o.out_dir.c_str());
 
   const auto t0 = Clock::now();
-  const std::string failure = supervise(children, o.out_dir / "logs", run_timeout_s(sc, o), sc.ticks(), t0);
+  const std::string failure = supervise(children, o, sc, run_timeout_s(sc, o), t0);
   if (!failure.empty()) {
     std::fprintf(stderr, "upwash-launch: %s; stopped the other processes (logs in %s)\n", failure.c_str(),
                  (o.out_dir / "logs").c_str());

@@ -28,6 +28,18 @@ struct LaunchOptions {
   bool reverse_order = false;     ///< start the clock first and the recorder last (tests)
   std::map<std::string, double> late_s;       ///< process name -> start delay [s] (tests)
   std::map<std::string, std::string> faults;  ///< uav/ID -> --fault value (tests)
+  /// Process name -> ticks at which to SIGKILL it (tests: at the clock's first progress report at
+  /// or after each tick, which comes every 0.5 s).
+  std::multimap<std::string, unsigned long> kill_at;
+  /// Process name -> (tick, seconds): SIGSTOP it at that tick, SIGCONT it so long after (tests).
+  std::multimap<std::string, std::pair<unsigned long, double>> freeze_at;
+};
+
+/// One death of a process during a run.
+struct Death {
+  unsigned long tick = 0;  ///< the clock's last reported progress when it was noticed
+  int exit_code = 0;       ///< exit status, or 128 + signal
+  double at_s = 0.0;       ///< since the launch
 };
 
 /// One process of the run.
@@ -39,6 +51,8 @@ struct ChildProcess {
   pid_t pid = -1;
   int exit_code = -1;  ///< exit status, or 128 + signal
   bool finished = false;
+  int restarts = 0;           ///< by the scenario's recovery policy
+  std::vector<Death> deaths;  ///< each one, restarted or not
 };
 
 /// The processes a scenario needs (service::process_table) with their command lines and start

@@ -11,7 +11,7 @@
 int main(int argc, char** argv) {
   upwash::launch::LaunchOptions o;
   std::string out;
-  std::vector<std::string> late, faults;
+  std::vector<std::string> late, faults, kills, freezes;
   CLI::App app{
       "upwash-launch: start one process per UAV, per ESC, the wake-field service, the clock and the "
       "recorder for a scenario; wait for the run; stop them; write the run folder"};
@@ -34,6 +34,12 @@ int main(int argc, char** argv) {
   app.add_option("--late", late, "NAME=SECONDS: start that process late, e.g. uav/follower1=1.5 (tests)");
   app.add_option("--fault", faults,
                  "uav/ID=FAULT: pass --fault FAULT to that aircraft (tests: garbage, crash-at=TICK)");
+  app.add_option("--kill", kills,
+                 "NAME@TICK: SIGKILL that process once the clock reports TICK done (tests; the recovery "
+                 "policy then restarts it)");
+  app.add_option("--freeze", freezes,
+                 "NAME@TICK:SECONDS: SIGSTOP that process once the clock reports TICK done, SIGCONT it SECONDS "
+                 "later (tests: a hung process)");
   try {
     app.parse(argc, argv);
     o.out_dir = out;
@@ -53,6 +59,30 @@ int main(int argc, char** argv) {
     for (const std::string& f : faults) {
       auto [name, value] = split(f, "--fault");
       o.faults[name] = value;
+    }
+    // NAME@TICK[:SECONDS]
+    auto at = [](const std::string& s, const char* flag, bool with_seconds) {
+      const auto sign = s.rfind('@');
+      const auto colon = s.find(':', sign == std::string::npos ? 0 : sign);
+      try {
+        if (sign == std::string::npos || sign == 0 || (with_seconds != (colon != std::string::npos)))
+          throw std::invalid_argument("format");
+        const unsigned long tick = upwash::params::parse_uint(s.substr(sign + 1, colon - sign - 1));
+        const double seconds = with_seconds ? upwash::params::parse_double(s.substr(colon + 1)) : 0.0;
+        if (!(seconds >= 0.0)) throw std::invalid_argument("seconds");
+        return std::tuple{s.substr(0, sign), tick, seconds};
+      } catch (const std::exception&) {
+        throw CLI::ValidationError(flag, std::string("expected NAME@TICK") + (with_seconds ? ":SECONDS" : "") +
+                                             ", got '" + s + "'");
+      }
+    };
+    for (const std::string& k : kills) {
+      auto [name, tick, unused] = at(k, "--kill", false);
+      o.kill_at.emplace(name, tick);
+    }
+    for (const std::string& f : freezes) {
+      auto [name, tick, seconds] = at(f, "--freeze", true);
+      o.freeze_at.emplace(name, std::pair{tick, seconds});
     }
     if (shards != "auto") {
       try {

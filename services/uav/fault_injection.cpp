@@ -71,12 +71,19 @@ FaultInjector::FaultInjector(const dds::Participant& participant, const config::
 
 FaultInjector::~FaultInjector() = default;
 
-void FaultInjector::before_pose(std::uint64_t tick, double t_s) {
+bool FaultInjector::before_pose(std::uint64_t tick, double t_s) {
   if (fault_.crash_at_tick && *fault_.crash_at_tick == tick) {
     std::fprintf(stderr, "%s: --fault crash-at=%llu: aborting\n", who_.c_str(), static_cast<unsigned long long>(tick));
     std::abort();
   }
   if (garbage_) garbage_->emit(tick, t_s);
+  if (fault_.stall_at_tick && tick >= *fault_.stall_at_tick) {
+    if (tick == *fault_.stall_at_tick)
+      std::fprintf(stderr, "%s: --fault stall-at=%llu: publishing no more poses\n", who_.c_str(),
+                   static_cast<unsigned long long>(tick));
+    return false;
+  }
+  return true;
 }
 
 }  // namespace upwash::uav

@@ -20,6 +20,8 @@ struct Fault {
   bool garbage = false;
   /// std::abort() on reaching this tick.
   std::optional<std::uint64_t> crash_at_tick;
+  /// From this tick on publish no Pose, but stay alive and repeat Progress (a stalled run).
+  std::optional<std::uint64_t> stall_at_tick;
 };
 
 class GarbageWriters;
@@ -36,8 +38,8 @@ class FaultInjector {
   FaultInjector& operator=(const FaultInjector&) = delete;
 
   /// The faults due at `tick` (at `t_s`), before the aircraft publishes its pose of it: aborts
-  /// on the crash tick, publishes the tick's invalid samples.
-  void before_pose(std::uint64_t tick, double t_s);
+  /// on the crash tick, publishes the tick's invalid samples. False: publish no Pose (stalled).
+  bool before_pose(std::uint64_t tick, double t_s);
 
  private:
   Fault fault_;

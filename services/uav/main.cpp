@@ -10,7 +10,8 @@ int main(int argc, char** argv) {
   cli.app().add_option("--fault", fault,
                        "test-only fault injection: 'garbage' = also publish invalid samples every tick (a NaN "
                        "Pose under our id, a DragRequest from an unknown id, a DragSample with a NaN cost, an "
-                       "EscCommand for another follower with a past tick); 'crash-at=TICK' = abort at that tick");
+                       "EscCommand for another follower with a past tick); 'crash-at=TICK' = abort at that tick; "
+                       "'stall-at=TICK' = from that tick on publish no Pose, alive (a stalled run)");
   return cli.run(argc, argv, [&](const upwash::service::ServiceContext& ctx) {
     return upwash::uav::run_uav(ctx, id, upwash::uav::parse_fault(fault));
   });

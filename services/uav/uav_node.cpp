@@ -8,6 +8,7 @@
 #include "upwash/dds/dds.hpp"
 #include "upwash/params/numbers.hpp"
 #include "upwash/service/checks.hpp"
+#include "upwash/service/journal.hpp"
 #include "upwash/service/names.hpp"
 #include "upwash/service/runtime.hpp"
 #include "upwash/service/wire_adapter.hpp"
@@ -25,6 +26,25 @@ using service::SteadyClock;
 constexpr auto kRequestResend = 200ms;
 
 std::string tick_text(std::uint64_t tick) { return "tick " + std::to_string(tick); }
+
+/// A leader's journal record: the tick whose Pose it published.
+struct LeaderRecord {
+  std::uint64_t tick;
+};
+
+/// A follower's journal record of one tick it flew: what it flew with and what it measured, so a
+/// restart can replay its aircraft (autopilot and reference filter) and its noise stream exactly.
+struct FollowerRecord {
+  std::uint64_t tick;
+  double command_y_m, command_z_m;  ///< the command it flew with
+  std::uint64_t command_tick;       ///< wall clock: the tick of that command
+  std::uint64_t ahead_tick;         ///< the followed aircraft's pose it flew relative to, and its tick
+  double ahead_x_m, ahead_y_m, ahead_z_m, ahead_yaw_rad, ahead_vx_mps, ahead_vy_mps, ahead_vz_mps;
+  std::uint8_t requested;  ///< it asked for its drag (every lockstep tick; not a wall-clock skip)
+  std::uint8_t measured;   ///< the reply came in time and it measured
+  double delta_cd;         ///< the reply's dCD it measured
+  double delta_cl;         ///< and its dCL (for the sample republished on a resume)
+};
 
 dds::AircraftInfo aircraft_info(const std::string& id, dds::AircraftRole role, const std::string& leader_id,
                                 const aero::AircraftParams& a) {
@@ -99,7 +119,7 @@ class AircraftLink {
 
   /// Injects the faults due at `tick`, then publishes the aircraft's state at it.
   void publish_pose(std::uint64_t tick, double t_s, const flight::AircraftState& state) {
-    faults_.before_pose(tick, t_s);
+    if (!faults_.before_pose(tick, t_s)) return;
     pose_.tick = tick;
     pose_.t_s = t_s;
     service::to_message(state.pose, state.velocity_mps, pose_);
@@ -121,17 +141,29 @@ class LeaderNode {
   LeaderNode(const service::ServiceContext& ctx, const config::LeaderSpec& leader, const Fault& fault)
       : sc_(ctx.scenario),
         path_(sim::make_leader_path(leader)),
-        link_(ctx, leader.id, aircraft_info(leader.id, dds::AircraftRole::leader, "", leader.aircraft), fault) {}
+        link_(ctx, leader.id, aircraft_info(leader.id, dds::AircraftRole::leader, "", leader.aircraft), fault),
+        journal_(ctx, link_.runtime().name()) {
+    // A restart goes on after the last tick it published (a pose is a function of its tick).
+    for (const LeaderRecord& r : journal_.replay()) next_ = r.tick + 1;
+    journal_.release_replay();
+    link_.runtime().progress().set(next_);
+    link_.runtime().progress().describe_wait([this] { return next_ < sc_.ticks() ? "Tick " + std::to_string(next_) : ""; });
+  }
 
   /// Publishes Pose(k) for every released tick k until the run stops; returns the exit code.
   int run() {
     service::ServiceRuntime& rt = link_.runtime();
     if (!rt.announce_ready()) return rt.exit_code();
+    // Resumed: our history died with us, so a reader that died with us too (a follower, the
+    // recorder) would never get our recent poses: published again (the readers drop repeats).
+    for (std::uint64_t k = next_ - std::min<std::uint64_t>(next_, dds::kTickHistoryDepth); k < next_; ++k)
+      link_.publish_pose(k, static_cast<double>(k) * sc_.dt_s, flight::path_state(*path_, k, sc_.dt_s));
     rt.run([this, &rt] {
       link_.ticks().take();
       for (; next_ < link_.ticks().released(); ++next_) {
         const double t = static_cast<double>(next_) * sc_.dt_s;  // as run_scenario computes it
         link_.publish_pose(next_, t, flight::path_state(*path_, next_, sc_.dt_s));
+        journal_.append({next_});
       }
       rt.progress().set(next_);  // not in the clock's barrier: carried by the repeats only
       return true;
@@ -143,6 +175,7 @@ class LeaderNode {
   const config::Scenario& sc_;
   std::unique_ptr<flight::LeaderPath> path_;
   AircraftLink link_;
+  service::JournalOf<LeaderRecord> journal_;
   std::uint64_t next_ = 0;
 };
 
@@ -216,6 +249,7 @@ class FollowerNode {
         samples_(link_.runtime().participant(), dds::EndpointOptions{service::follower_partition(spec_.id)}),
         commands_(link_.runtime().participant(), dds::EndpointOptions{service::follower_partition(spec_.id)}),
         replies_(link_.runtime().participant(), dds::EndpointOptions{dds::reply_partition(spec_.id)}),
+        journal_(ctx, link_.runtime().name()),
         latest_command_m_(spec_.start_m.y(), spec_.start_m.z()) {
     service::ServiceRuntime& rt = link_.runtime();
     rt.require_matched(samples_, 2);   // its ESC and the recorder
@@ -224,12 +258,15 @@ class FollowerNode {
     rt.step_on(replies_);
     request_.follower_id = spec_.id;
     sample_.follower_id = spec_.id;
+    rt.progress().describe_wait([this] { return wait_reason(); });
+    resume();
   }
 
   /// Computes every released tick as soon as its command is there, until the run stops.
   int run() {
     service::ServiceRuntime& rt = link_.runtime();
     if (!rt.announce_ready()) return rt.exit_code();
+    republish();
     rt.run([this] { return step(); }, [this] { return deadline(); });
     if (late_ticks_ > 0)
       std::fprintf(stderr, "%s: %llu ticks without a drag reply in time or skipped to catch up (no sample)\n",
@@ -251,6 +288,72 @@ class FollowerNode {
       while (next_ + 1 < link_.ticks().released()) skip_tick(next_);
     while (!awaiting_reply_ && can_begin(next_)) begin_tick(next_, now);
     return true;
+  }
+
+  /// A restart: flies the journalled ticks again (no publishing: they were published then) and
+  /// measures where it measured, so that aircraft, reference filter, noise stream, request ids and
+  /// command are exactly as they were. The tick after the last journalled one is flown anew, its
+  /// inputs coming from the peers' history; whatever of it the dead process had published, it
+  /// publishes again, the same bits, and the readers drop the repeats.
+  void resume() {
+    for (const FollowerRecord& r : journal_.replay()) {
+      if (r.tick >= 1) {
+        const flight::AircraftState ahead{{{r.ahead_x_m, r.ahead_y_m, r.ahead_z_m}, r.ahead_yaw_rad},
+                                          {r.ahead_vx_mps, r.ahead_vy_mps, r.ahead_vz_mps}};
+        latest_command_m_ = {r.command_y_m, r.command_z_m};
+        aircraft_->step(latest_command_m_, flight::predict_pose(ahead, r.ahead_tick, r.tick, sc_.dt_s),
+                        ahead.velocity_mps, sc_.dt_s);
+      }
+      Republished& out = recent_[r.tick % recent_.size()];
+      out = {r, aircraft_->state(), aircraft_->relative_position(), 0.0};
+      if (r.measured) out.cost = aircraft_->measure(r.delta_cd);
+      latest_command_tick_ = r.command_tick;
+      next_request_id_ += r.requested;
+      current_ = r.tick;
+      next_ = r.tick + 1;
+    }
+    journal_.release_replay();
+    link_.runtime().progress().set(next_);
+    if (next_ > 0)
+      std::fprintf(stderr, "%s: resumed at tick %llu\n", link_.runtime().who().c_str(),
+                   static_cast<unsigned long long>(next_));
+  }
+
+  /// After a resume: publishes the recent journalled ticks' Poses and DragSamples again. Our
+  /// history died with us, so a reader that died with us too (our ESC, a follower behind us, the
+  /// recorder) would never get them; the readers drop the repeats.
+  void republish() {
+    for (std::uint64_t k = next_ - std::min<std::uint64_t>(next_, recent_.size()); k < next_; ++k) {
+      const Republished& r = recent_[k % recent_.size()];
+      const double t_s = static_cast<double>(k) * sc_.dt_s;
+      link_.publish_pose(k, t_s, r.state);
+      if (!r.record.measured) continue;
+      sample_.tick = k;
+      sample_.t_s = t_s;
+      service::to_message(r.relative_m, r.cost, aero::InducedCoefficients{r.record.delta_cl, r.record.delta_cd},
+                          sample_);
+      samples_.write(sample_);
+    }
+  }
+
+  /// Journals the tick flown last (flown_), once its outcome is known.
+  void journal_tick(bool requested, bool measured, double delta_cd, double delta_cl = 0.0) {
+    flown_.requested = requested ? 1 : 0;
+    flown_.measured = measured ? 1 : 0;
+    flown_.delta_cd = delta_cd;
+    flown_.delta_cl = delta_cl;
+    journal_.append(flown_);
+  }
+
+  /// What the next tick waits for, in words (docs/PROTOCOL.md step 4), for a stalled run's report.
+  std::string wait_reason() const {
+    if (awaiting_reply_) return "DragReply(" + spec_.id + ", " + tick_text(current_) + ")";
+    if (next_ >= sc_.ticks()) return "";
+    if (next_ >= link_.ticks().released()) return "Tick " + std::to_string(next_);
+    if (next_ == 0 || wall_) return "";
+    if (!command_for_next_) return "EscCommand(" + spec_.id + ", " + tick_text(next_) + ")";
+    if (!followed_.has(next_ - 1)) return "Pose(" + spec_.follows + ", " + tick_text(next_ - 1) + ")";
+    return "";
   }
 
   SteadyClock::time_point deadline() const {
@@ -321,6 +424,7 @@ class FollowerNode {
       // Too late for this tick: no sample, so the ESC issues no command and we hold the last one.
       ++late_ticks_;
       awaiting_reply_ = false;
+      journal_tick(true, false, 0.0);
       link_.runtime().progress().set(current_ + 1);
     } else if (now >= resend_at_) {
       requests_.write(request_);
@@ -333,6 +437,7 @@ class FollowerNode {
     fly_to(k);
     current_ = k;
     next_ = k + 1;
+    journal_tick(false, false, 0.0);
     ++late_ticks_;
     link_.runtime().progress().set(k + 1);
   }
@@ -356,10 +461,23 @@ class FollowerNode {
   /// aircraft ahead (lockstep: Pose(k - 1)), and publishes Pose(k); returns the pose.
   aero::AircraftPose fly_to(std::uint64_t k) {
     const double dt = sc_.dt_s;
+    flown_ = {};
+    flown_.tick = k;
     if (k >= 1) {  // the same expressions as run_scenario
       const auto [tick, ahead] = followed_.newest_up_to(k - 1);
       aircraft_->step(latest_command_m_, flight::predict_pose(ahead, tick, k, dt), ahead.velocity_mps, dt);
+      flown_.command_y_m = latest_command_m_.x();
+      flown_.command_z_m = latest_command_m_.y();
+      flown_.ahead_tick = tick;
+      flown_.ahead_x_m = ahead.pose.position_m.x();
+      flown_.ahead_y_m = ahead.pose.position_m.y();
+      flown_.ahead_z_m = ahead.pose.position_m.z();
+      flown_.ahead_yaw_rad = ahead.pose.yaw_rad;
+      flown_.ahead_vx_mps = ahead.velocity_mps.x();
+      flown_.ahead_vy_mps = ahead.velocity_mps.y();
+      flown_.ahead_vz_mps = ahead.velocity_mps.z();
     }
+    flown_.command_tick = latest_command_tick_;
     command_for_next_ = false;
     const flight::AircraftState state = aircraft_->state();
     link_.publish_pose(k, static_cast<double>(k) * dt, state);
@@ -374,6 +492,7 @@ class FollowerNode {
     const double cost = aircraft_->measure(truth.delta_cd);  // this follower's noise stream, tick by tick
     service::to_message(relative_m_, cost, truth, sample_);
     samples_.write(sample_);
+    journal_tick(true, true, truth.delta_cd, truth.delta_cl);
     awaiting_reply_ = false;
     link_.runtime().progress().set(current_ + 1);
   }
@@ -391,6 +510,15 @@ class FollowerNode {
   dds::Writer<dds::DragSample> samples_;
   dds::Reader<dds::EscCommand> commands_;
   dds::Reader<dds::DragReply> replies_;
+  service::JournalOf<FollowerRecord> journal_;
+  FollowerRecord flown_{};  ///< the tick flown last, journalled once its outcome is known
+  struct Republished {  ///< a resumed tick's outputs
+    FollowerRecord record;
+    flight::AircraftState state;
+    Eigen::Vector3d relative_m;
+    double cost;
+  };
+  std::array<Republished, dds::kTickHistoryDepth> recent_{};  ///< the last resumed ticks, by tick
 
   std::uint64_t next_ = 0;     ///< the next tick to begin
   std::uint64_t current_ = 0;  ///< the tick begun last
@@ -416,17 +544,17 @@ Fault parse_fault(const std::string& text) {
     fault.garbage = true;
     return fault;
   }
-  constexpr std::string_view kCrash = "crash-at=";
-  if (text.rfind(kCrash, 0) == 0) {
-    const std::string number = text.substr(kCrash.size());
+  for (auto [prefix, tick] : {std::pair{std::string_view("crash-at="), &fault.crash_at_tick},
+                              std::pair{std::string_view("stall-at="), &fault.stall_at_tick}}) {
+    if (text.rfind(prefix, 0) != 0) continue;
     try {
-      fault.crash_at_tick = params::parse_uint(number);
+      *tick = params::parse_uint(text.substr(prefix.size()));
       return fault;
     } catch (const std::invalid_argument&) {
     }
     throw service::UsageError("--fault " + text + ": TICK must be a tick number");
   }
-  throw service::UsageError("--fault " + text + ": unknown fault (valid: garbage, crash-at=TICK)");
+  throw service::UsageError("--fault " + text + ": unknown fault (valid: garbage, crash-at=TICK, stall-at=TICK)");
 }
 
 int run_uav(const service::ServiceContext& ctx, const std::string& id, const Fault& fault) {

@@ -1,6 +1,7 @@
 #include "wake_node.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -10,6 +11,7 @@
 #include "upwash/aero/formation_wake.hpp"
 #include "upwash/dds/dds.hpp"
 #include "upwash/service/checks.hpp"
+#include "upwash/service/journal.hpp"
 #include "upwash/service/names.hpp"
 #include "upwash/service/runtime.hpp"
 #include "upwash/service/wire_adapter.hpp"
@@ -29,6 +31,17 @@ constexpr std::uint64_t kNoTick = std::numeric_limits<std::uint64_t>::max();
 /// offsets, which change by millimetres per tick (side by side followers are 1 m short).
 constexpr double kNotAheadMargin_m = 0.5;
 
+/// A journal record: an answer given (its follower by its index among the served ones). A
+/// restart takes up each follower at the tick after its last answer and answers a repeat of the
+/// last request with the same numbers.
+struct AnswerRecord {
+  std::uint64_t served;
+  std::uint64_t tick;
+  std::uint64_t request_id;
+  double delta_cl, delta_cd;
+  std::int32_t status;
+};
+
 /// One shard: answers the DragRequests of its followers once it holds Pose(k) of every aircraft.
 class WakeNode {
  public:
@@ -41,7 +54,8 @@ class WakeNode {
         infos_(rt_.participant()),
         served_of_follower_(sc_.followers.size(), -1),
         ring_(kPoseRing * index_.size()),
-        newest_(index_.size()) {
+        newest_(index_.size()),
+        journal_(ctx, rt_.name()) {
     // Members in run_scenario's order, [leaders..., followers...]: formation_coefficients sums the
     // wakes in this order, so the same order gives the same bits.
     for (std::size_t m = 0; m < sc_.members(); ++m) members_.push_back({sc_.member_aircraft(m), {}});
@@ -65,11 +79,38 @@ class WakeNode {
     rt_.step_on(*requests_);
     rt_.require_matched(*poses_, static_cast<int>(index_.size()));
     rt_.require_matched(*requests_, static_cast<int>(sc_.followers.size()));
+    rt_.progress().describe_wait([this] { return wait_reason(); });
+    for (const AnswerRecord& a : journal_.replay()) {
+      Served& sv = served_.at(a.served);
+      sv.recent[a.tick % sv.recent.size()] = a;
+      sv.next_tick = a.tick + 1;
+      sv.reply.tick = a.tick;
+      sv.reply.request_id = a.request_id;
+      sv.reply.delta_cl = a.delta_cl;
+      sv.reply.delta_cd = a.delta_cd;
+      sv.reply.status = a.status;
+    }
+    journal_.release_replay();
+    rt_.progress().set(lowest_open_tick());
   }
 
   /// Answers requests until the run stops.
   int run() {
     if (!rt_.announce_ready()) return rt_.exit_code();
+    // Resumed: our history died with us, so a reader that died with us too (the recorder) would
+    // never get the recent replies: published again (the readers keep the first of each tick).
+    for (Served& sv : served_)
+      for (std::uint64_t k = sv.next_tick - std::min<std::uint64_t>(sv.next_tick, sv.recent.size()); k < sv.next_tick;
+           ++k) {
+        const AnswerRecord& a = sv.recent[k % sv.recent.size()];
+        dds::DragReply r = sv.reply;
+        r.tick = a.tick;
+        r.request_id = a.request_id;
+        r.delta_cl = a.delta_cl;
+        r.delta_cd = a.delta_cd;
+        r.status = a.status;
+        sv.writer.write(r);
+      }
     rt_.run([this] {
       take_infos();
       if (served_.empty()) return true;
@@ -92,6 +133,7 @@ class WakeNode {
     std::size_t member;                  ///< index in members_
     dds::Writer<dds::DragReply> writer;  ///< in the follower's reply partition
     std::uint64_t next_tick = 0;         ///< lowest tick not answered yet
+    std::array<AnswerRecord, dds::kTickHistoryDepth> recent{};  ///< a resume's last answers, by tick
     bool pending = false;                ///< `request` waits for poses
     dds::DragRequest request;
     dds::DragReply reply;  ///< the last answer, for repeated requests
@@ -100,6 +142,19 @@ class WakeNode {
     std::uint64_t tick = kNoTick;
     aero::AircraftPose pose;
   };
+
+  /// What the lowest open request waits for, in words, for a stalled run's report.
+  std::string wait_reason() {
+    for (Served& s : served_) {
+      if (s.next_tick >= sc_.ticks()) continue;
+      const std::string tick = "tick " + std::to_string(s.pending ? s.request.tick : s.next_tick);
+      if (!s.pending) return "DragRequest(" + s.reply.follower_id + ", " + tick + ")";
+      for (std::size_t m = 0; m < members_.size(); ++m)
+        if (slot(s.request.tick, m).tick != s.request.tick)
+          return "Pose(" + index_.id(m) + ", " + tick + ") for " + s.reply.follower_id + "'s request";
+    }
+    return "";
+  }
 
   std::uint64_t lowest_open_tick() const {
     std::uint64_t low = kNoTick;
@@ -201,6 +256,8 @@ class WakeNode {
     sv.writer.write(sv.reply);
     sv.next_tick = k + 1;
     sv.pending = false;
+    journal_.append({static_cast<std::uint64_t>(&sv - served_.data()), k, sv.reply.request_id, sv.reply.delta_cl,
+                     sv.reply.delta_cd, sv.reply.status});
   }
 
   const config::Scenario& sc_;
@@ -216,6 +273,7 @@ class WakeNode {
   std::vector<PoseSlot> ring_;           ///< kPoseRing ticks x aircraft
   std::vector<PoseSlot> newest_;         ///< per aircraft, its newest pose (wall clock)
   std::vector<aero::FormationMember> members_;
+  service::JournalOf<AnswerRecord> journal_;
 };
 
 }  // namespace

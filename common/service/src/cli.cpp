@@ -6,6 +6,7 @@
 #include "upwash/dds/error.hpp"
 #include "upwash/dds/participant.hpp"
 #include "upwash/program/version.hpp"
+#include "upwash/service/journal.hpp"
 #include "upwash/service/shutdown.hpp"
 
 namespace upwash::service {
@@ -58,6 +59,9 @@ int ServiceCli::run(int argc, char** argv, const std::function<int(const Service
   } catch (const UsageError& e) {
     std::cerr << program_ << ": " << e.what() << " (see --help)\n";
     return kExitUsage;
+  } catch (const ResumeError& e) {
+    std::cerr << program_ << ": " << e.what() << "\n";
+    return kExitFatal;
   } catch (const dds::Error& e) {
     std::cerr << program_ << ": DDS error: " << e.what() << "\n";
     return kExitFailure;

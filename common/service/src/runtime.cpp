@@ -80,7 +80,7 @@ bool ServiceRuntime::announce_ready() {
     }
     Shutdown::sleep_for(kReadyPoll);
   }
-  progress_.publish(0);
+  progress_.publish(progress_.tick_done());  // 0, or where a resumed process is
   next_housekeeping_ = SteadyClock::now() + kHousekeepingPeriod;
   return true;
 }

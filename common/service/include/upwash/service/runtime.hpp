@@ -91,7 +91,8 @@ class ServiceRuntime {
   void peer_lost(const std::string& what);
 
   /// Waits until every require_matched() holds (logging what is missing every few seconds), then
-  /// publishes Progress{name, 0}. False when interrupted first.
+  /// publishes Progress{name, tick_done} (0, or where a resumed node set it). False when
+  /// interrupted first.
   bool announce_ready();
   /// What the node does when data arrives or its deadline passes: take everything, compute.
   /// Returns false when the node is done (the run then ends for it, state stopped).
