@@ -168,7 +168,8 @@ class ClockNode {
         }
       } else if (lost_[i] && !wall_ && silent > missing_timeout_) {
         rt_.fail(name + " has been missing for " + params::format_double(sc_.recovery.missing_timeout_s) +
-                 " s (recovery.missing_timeout_s): its process died or hangs and did not come back; giving up");
+                 " s (recovery.missing_timeout_s): its process died or hangs and did not come back; giving up",
+                 service::kExitFatal);
       }
     }
     if (!wall_) check_stall(now);
@@ -192,7 +193,8 @@ class ClockNode {
     }
     rt_.fail("the run stalled: no tick done for " + params::format_double(sc_.recovery.stall_timeout_s) +
              " s (recovery.stall_timeout_s) with every participant there, at tick " + std::to_string(done) +
-             (who.empty() ? std::string("; nobody says what it waits for") : who) + "; giving up");
+             (who.empty() ? std::string("; nobody says what it waits for") : who) + "; giving up",
+             service::kExitFatal);  // restarting the clock would not mend it
   }
 
   void publish_tick(std::uint64_t k) {

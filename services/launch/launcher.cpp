@@ -16,6 +16,8 @@
 #include <fcntl.h>
 #include <fstream>
 #include <poll.h>
+#include <random>
+#include <sys/file.h>
 #include <sched.h>
 #include <stdexcept>
 #include <sys/wait.h>
@@ -192,13 +194,41 @@ class ClockOutput {
   unsigned long total_ticks_;
 };
 
+/// A run id: 12 random hex digits (one run in 2^48 would share another's by chance).
+std::string random_run_id() {
+  std::random_device random;
+  const std::uint64_t bits = (static_cast<std::uint64_t>(random()) << 32) ^ random();
+  char text[16];
+  std::snprintf(text, sizeof text, "%012llx", static_cast<unsigned long long>(bits & 0xffffffffffffULL));
+  return text;
+}
+
+/// A DDS domain no other upwash-launch on this host is using: each holds an flock on
+/// $TMPDIR/upwash-domain-N.lock for its life (the kernel drops it when the launcher dies), so the
+/// first free one from a pid-derived start is taken. The run id keeps runs apart even on one
+/// domain (--domain given to two runs); this keeps their discovery traffic apart too.
+int free_domain() {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path();
+  const int first = static_cast<int>(getpid() % 200);
+  for (int i = 0; i < 200; ++i) {
+    const int domain = 10 + (first + i) % 200;
+    const std::string path = (dir / ("upwash-domain-" + std::to_string(domain) + ".lock")).string();
+    const int fd = open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0666);
+    if (fd < 0) continue;
+    if (flock(fd, LOCK_EX | LOCK_NB) == 0) return domain;  // fd stays open: held until we exit
+    close(fd);
+  }
+  throw std::runtime_error("no free DDS domain: 200 other upwash-launch runs hold domains 10..209");
+}
+
 /// Refuses --late delays below zero; fills in the domain, the absolute scenario path and the
 /// run folder's logs/ (created).
 LaunchOptions resolve_options(const LaunchOptions& given) {
   LaunchOptions o = given;
   for (const auto& [name, delay] : o.late_s)
     if (!(delay >= 0.0)) throw std::invalid_argument("--late " + name + ": delay must be >= 0");
-  if (o.domain_id < 0) o.domain_id = 10 + static_cast<int>(getpid() % 200);
+  if (o.domain_id < 0) o.domain_id = free_domain();
+  if (o.run_id.empty()) o.run_id = random_run_id();
   o.scenario_path = std::filesystem::absolute(o.scenario_path).string();
   std::filesystem::create_directories(o.out_dir / "logs");
   // A new run: no process may resume from an earlier run's journals in the same folder.
@@ -381,9 +411,37 @@ std::string supervise(std::vector<ChildProcess>& children, const LaunchOptions& 
   return failure;
 }
 
+/// Lockstep: why the run folder is not whole ("" when it is): every per-tick CSV has one row per
+/// tick and aircraft (poses) or follower (the others), and ends in a whole row. (Wall-clock runs
+/// legitimately lack the samples of ticks whose reply came late.)
+std::string folder_not_whole(const std::filesystem::path& dir, const config::Scenario& sc) {
+  const std::uint64_t ticks = sc.ticks();
+  const std::pair<const char*, std::uint64_t> files[] = {{"poses.csv", ticks * sc.members()},
+                                                         {"drag_samples.csv", ticks * sc.followers.size()},
+                                                         {"esc_commands.csv", ticks * sc.followers.size()},
+                                                         {"esc_state.csv", ticks * sc.followers.size()}};
+  for (const auto& [name, rows] : files) {
+    std::ifstream in(dir / name, std::ios::binary);
+    if (!in) return std::string(name) + " is missing";
+    std::uint64_t lines = 0;
+    char last = '\n';
+    for (char buf[65536]; in.read(buf, sizeof buf) || in.gcount() > 0;) {
+      const std::streamsize n = in.gcount();
+      lines += static_cast<std::uint64_t>(std::count(buf, buf + n, '\n'));
+      last = buf[n - 1];
+    }
+    if (last != '\n') return std::string(name) + " ends in a torn row";
+    if (lines != rows + 1)
+      return std::string(name) + " has " + std::to_string(lines > 0 ? lines - 1 : 0) + " rows, the run has " +
+             std::to_string(rows);
+  }
+  return "";
+}
+
 /// Adds the launch's own facts (vendor, domain, wall time, every process's exit) to the
 /// recorder's summary.json and prints its table; returns the exit code.
-int collect(const std::vector<ChildProcess>& children, const LaunchOptions& o, Clock::time_point t0) {
+int collect(const std::vector<ChildProcess>& children, const LaunchOptions& o, const config::Scenario& sc,
+            Clock::time_point t0) {
   const std::filesystem::path summary_path = o.out_dir / "summary.json";
   std::ifstream in(summary_path);
   if (!in) {
@@ -391,8 +449,14 @@ int collect(const std::vector<ChildProcess>& children, const LaunchOptions& o, C
     return 1;
   }
   nlohmann::json summary = nlohmann::json::parse(in);
+  if (const std::string why = sc.clock == config::ClockMode::Lockstep ? folder_not_whole(o.out_dir, sc) : "";
+      !why.empty()) {
+    std::fprintf(stderr, "upwash-launch: the run folder %s is not whole: %s\n", o.out_dir.c_str(), why.c_str());
+    return 1;
+  }
   summary["vendor"] = std::string(dds::vendor_name());
   summary["domain"] = o.domain_id;
+  summary["run_id"] = o.run_id;
   summary["wall_s"] = seconds_since(t0);
   summary["processes"] = nlohmann::json::array();
   for (const ChildProcess& c : children) {
@@ -432,7 +496,7 @@ std::vector<ChildProcess> plan_processes(const config::Scenario& sc, const Launc
   for (service::ProcessSpec& p : service::process_table(sc, shard_count(sc, o))) {
     ChildProcess c;
     c.argv = {(bin / service::executable_name(p.program)).string(), "--scenario", o.scenario_path, "--domain",
-              std::to_string(o.domain_id), "--state-dir", (o.out_dir / "state").string()};
+              std::to_string(o.domain_id), "--state-dir", (o.out_dir / "state").string(), "--run-id", o.run_id};
     c.argv.insert(c.argv.end(), p.arguments.begin(), p.arguments.end());
     if (p.program == service::Program::recorder) c.argv.insert(c.argv.end(), {"--out", o.out_dir.string()});
     if (auto it = o.faults.find(p.name); it != o.faults.end()) c.argv.insert(c.argv.end(), {"--fault", it->second});
@@ -451,8 +515,9 @@ int run_launch(const LaunchOptions& given) {
   select_dds_profile(o.profile, program::data_dir());
   std::vector<ChildProcess> children = plan_processes(sc, o);
   check_plan(children, o);
-  std::fprintf(stderr, "[launch] %s: %zu processes (%d wake shards) on DDS domain %d (%s), run folder %s\n",
-               sc.name.c_str(), children.size(), shard_count(sc, o), o.domain_id, std::string(dds::vendor_name()).c_str(), o.out_dir.c_str());
+  std::fprintf(stderr, "[launch] %s: %zu processes (%d wake shards) on DDS domain %d (%s), run %s, run folder %s\n",
+               sc.name.c_str(), children.size(), shard_count(sc, o), o.domain_id,
+               std::string(dds::vendor_name()).c_str(), o.run_id.c_str(), o.out_dir.c_str());
 
   const auto t0 = Clock::now();
   const std::string failure = supervise(children, o, sc, run_timeout_s(sc, o), t0);
@@ -461,7 +526,7 @@ int run_launch(const LaunchOptions& given) {
                  (o.out_dir / "logs").c_str());
     return g_stop_signal ? 130 : 1;
   }
-  return collect(children, o, t0);
+  return collect(children, o, sc, t0);
 }
 
 }  // namespace upwash::launch

@@ -20,7 +20,8 @@ inline constexpr int kAutoShards = 0;
 struct LaunchOptions {
   std::string scenario_path;
   std::filesystem::path out_dir;
-  int domain_id = -1;             ///< -1: derived from the launcher's pid (a domain of its own)
+  int domain_id = -1;             ///< -1: a domain no other launcher on this host holds (domain_lock)
+  std::string run_id;             ///< "": drawn at random; every process of the run gets it
   int shards = kAutoShards;       ///< wake-field service instances; kAutoShards: service::auto_shards
   std::filesystem::path bin_dir;  ///< folder holding the upwash-* programs; "": this program's
   std::string profile;            ///< vendor XML profile; "" = the shipped loopback one; "none" = vendor defaults

@@ -3,6 +3,7 @@
 # Runs inside tests/netns-run (a private network namespace with only lo), on its own DDS domain.
 # usage: distributed_run_test.sh BUILD_DIR SOURCE_DIR CASE DOMAIN
 #   CASE: same-as-in-process | reverse-and-late | two-shards | wall-clock | invalid-data | process-dies
+#         | kill-each | kill-two | freeze | stall | two-runs
 #         | formation-NAME (deploy/scenarios/NAME.yaml, e.g. formation-v5)
 set -uo pipefail
 build="$1"; src="$2"; case_name="$3"; domain="$4"
@@ -32,6 +33,11 @@ f=s['followers']; assert len(f)==2 and all(v['converged'] for v in f.values()), 
 same_as_lab() {  # same_as_lab RUN_DIR: poses, samples, commands and ESC states byte-identical to the in-process run's
   [ -d "$tmp/lab" ] || "$lab" sim --scenario "$tmp/scenario.yaml" --out "$tmp/lab" --no-plot > /dev/null
   /usr/bin/python3 "$src/tests/integration/compare_runs.py" "$tmp/lab" "$1"
+}
+restarted() {  # restarted RUN_DIR NAME SIGNAL: summary.json says NAME died by SIGNAL once and was restarted once
+  /usr/bin/python3 -c "
+import json; s=json.load(open('$1/summary.json')); p=[p for p in s['processes'] if p['name']=='$2'][0]
+assert p['restarts']==1 and len(p['deaths'])==1 and p['deaths'][0]['signal']=='$3' and p['exit_code']==0, p"
 }
 same_summary_as_lab() {  # same_summary_as_lab RUN_DIR: summary.json's followers equal the in-process run's
   /usr/bin/python3 -c "
@@ -94,12 +100,80 @@ assert len(shards)==2 and set().union(*shards.values())=={'0','1'} and all(len(s
     check "garbage was seen and counted" bash -c "cat '$tmp'/run/logs/*.log | grep -qi 'dropped'"
     ;;
   process-dies)
+    # With `restart: never` a lost process ends the run: non-zero, named, nothing left running.
     scenario 3 lockstep
+    printf 'recovery:\n  restart: never\n' >> "$tmp/scenario.yaml"
     launch_run "$tmp/run" --fault uav/follower1=crash-at=500; rc=$?
     check "launch exits non-zero" test "$rc" -ne 0
     check "launch names the process" grep -q "uav/follower1" "$tmp/run.stderr"
     # The regex cannot match its own pgrep command line ('[' follows 'upwash-' there).
     check "nothing left running" bash -c "! pgrep -f 'upwash-[a-z]* .*--domain $domain( |\$)' > /dev/null"
+    # By default it is restarted and resumes: the run is the same as one without the crash.
+    scenario 3 lockstep
+    launch_run "$tmp/restarted" --fault uav/follower1=crash-at=500; rc=$?
+    check "a crash is restarted: exit 0" test "$rc" -eq 0
+    check "a crash is restarted: same poses" same_as_lab "$tmp/restarted"
+    check "a crash is restarted: recorded" restarted "$tmp/restarted" uav/follower1 Aborted
+    ;;
+  kill-each|kill-two)
+    # kill -9 mid-run, at a random tick, of each process kind in turn (kill-two: two at once); the
+    # launcher restarts it, it resumes from its journal, and the run is the in-process one, every
+    # column of every CSV and the summary. Ticks are drawn anew each time and printed.
+    scenario 5 lockstep
+    if [ "$case_name" = kill-each ]; then
+      kills=(uav/leader uav/follower1 uav/follower2 esc/follower1 esc/follower2 wake/0 clock recorder)
+    else
+      kills=("uav/follower1 esc/follower1" "wake/0 recorder")
+    fi
+    for names in "${kills[@]}"; do
+      tick=$((800 + RANDOM % 3000)); flags=(); for n in $names; do flags+=(--kill "$n@$tick"); done
+      out="$tmp/kill-${names//[\/ ]/_}"
+      echo "kill -9 of $names at tick $tick"
+      launch_run "$out" "${flags[@]}"; rc=$?
+      check "kill $names at $tick: exit 0" test "$rc" -eq 0
+      check "kill $names at $tick: same poses" same_as_lab "$out"
+      check "kill $names at $tick: same summary" same_summary_as_lab "$out"
+      for n in $names; do check "kill $n at $tick: restart recorded" restarted "$out" "$n" Killed; done
+    done
+    ;;
+  freeze)
+    # A process frozen (SIGSTOP) for 3 s and continued: the clock notices it missing after 1 s,
+    # pauses the run, goes on when it is back; nothing else gives up; the run is unchanged.
+    scenario 5 lockstep
+    launch_run "$tmp/run" --freeze uav/follower2@1500:3; rc=$?
+    check "freeze: exit 0" test "$rc" -eq 0
+    check "freeze: same poses" same_as_lab "$tmp/run"
+    check "freeze: the clock saw it missing" grep -q "uav/follower2 is missing" "$tmp/run/logs/clock.log"
+    check "freeze: and back" grep -q "uav/follower2 is back" "$tmp/run/logs/clock.log"
+    ;;
+  stall)
+    # Everyone alive, nothing advancing (the leader stops publishing at tick 1000): the clock fails
+    # the run after recovery.stall_timeout_s (5 s), naming who waits for what; no hang.
+    scenario 5 lockstep
+    start=$(date +%s)
+    launch_run "$tmp/run" --fault uav/leader=stall-at=1000; rc=$?
+    took=$(( $(date +%s) - start ))
+    check "stall: exit non-zero" test "$rc" -ne 0
+    check "stall: the clock names the wait" grep -q "stalled.*waits for Pose(leader, tick 1000)" "$tmp/run/logs/clock.log"
+    check "stall: not restarted (a restart cannot mend it)" bash -c "! grep -q 'restarting clock' '$tmp/run.stderr'"
+    check "stall: over within 30 s ($took s)" test "$took" -le 30
+    ;;
+  two-runs)
+    # Two runs on one domain at once stay apart (each its own run id) and each is its in-process run.
+    scenario 4 lockstep
+    cp "$tmp/scenario.yaml" "$tmp/three.yaml"
+    sed -e "s/^duration_s: .*/duration_s: 4/" "$src/deploy/scenarios/paper-single.yaml" > "$tmp/single.yaml"
+    "$launch" --scenario "$tmp/three.yaml" --out "$tmp/a" --domain "$domain" > "$tmp/a.stdout" 2> "$tmp/a.stderr" &
+    pid_a=$!
+    "$launch" --scenario "$tmp/single.yaml" --out "$tmp/b" --domain "$domain" > "$tmp/b.stdout" 2> "$tmp/b.stderr"; rc_b=$?
+    wait "$pid_a"; rc_a=$?
+    check "two runs: first exits 0" test "$rc_a" -eq 0
+    check "two runs: second exits 0" test "$rc_b" -eq 0
+    "$lab" sim --scenario "$tmp/three.yaml" --out "$tmp/lab-a" --no-plot > /dev/null
+    "$lab" sim --scenario "$tmp/single.yaml" --out "$tmp/lab-b" --no-plot > /dev/null
+    check "two runs: first is its in-process run" /usr/bin/python3 "$src/tests/integration/compare_runs.py" "$tmp/lab-a" "$tmp/a"
+    check "two runs: second is its in-process run" /usr/bin/python3 "$src/tests/integration/compare_runs.py" "$tmp/lab-b" "$tmp/b"
+    check "two runs: nothing of the other was seen" bash -c "! grep -hq 'dropped' '$tmp'/a/logs/*.log '$tmp'/b/logs/*.log"
     ;;
   formation-*)
     # A shipped formation, every aircraft its own process, two wake shards; 4 s keeps the 16-aircraft

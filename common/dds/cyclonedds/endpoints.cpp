@@ -9,11 +9,12 @@ namespace {
 
 // Every endpoint gets its own publisher or subscriber, so that its partition
 // is its own (partitions are a publisher/subscriber policy in DDS).
-dds_entity_t create_group(dds_entity_t participant, bool publisher, const EndpointOptions& options) {
+dds_entity_t create_group(const ParticipantCore& participant, bool publisher, const EndpointOptions& options) {
   dds_qos_t* qos = dds_create_qos();
-  if (!options.partition.empty()) dds_qset_partition1(qos, options.partition.c_str());
-  const dds_entity_t group =
-      publisher ? dds_create_publisher(participant, qos, nullptr) : dds_create_subscriber(participant, qos, nullptr);
+  const std::string partition = run_partition(participant.options.run_id, options.partition);
+  if (!partition.empty()) dds_qset_partition1(qos, partition.c_str());
+  const dds_entity_t group = publisher ? dds_create_publisher(participant.participant(), qos, nullptr)
+                                       : dds_create_subscriber(participant.participant(), qos, nullptr);
   dds_delete_qos(qos);
   return group;
 }
@@ -25,7 +26,7 @@ dds_entity_t create_group(dds_entity_t participant, bool publisher, const Endpoi
 WriterCore::WriterCore(std::shared_ptr<ParticipantCore> participant, Topic topic_in, const EndpointOptions& options)
     : topic(topic_in), participant_(std::move(participant)) {
   const dds_entity_t topic_entity = participant_->topic(topic);
-  publisher_ = Entity(create_group(participant_->participant(), true, options));
+  publisher_ = Entity(create_group(*participant_, true, options));
   if (publisher_.get() < 0) throw Error(describe("creating a publisher", topic, reason(publisher_.get())));
   dds_qos_t* qos = make_endpoint_qos(topic_qos(topic, participant_->options.qos));
   writer_ = dds_create_writer(publisher_.get(), topic_entity, qos, nullptr);
@@ -71,7 +72,7 @@ bool WriterCore::wait_for_acknowledgments(std::chrono::nanoseconds timeout) cons
 ReaderCore::ReaderCore(std::shared_ptr<ParticipantCore> participant, Topic topic_in, const EndpointOptions& options)
     : topic(topic_in), participant_(std::move(participant)) {
   const dds_entity_t topic_entity = participant_->topic(topic);
-  subscriber_ = Entity(create_group(participant_->participant(), false, options));
+  subscriber_ = Entity(create_group(*participant_, false, options));
   if (subscriber_.get() < 0) throw Error(describe("creating a subscriber", topic, reason(subscriber_.get())));
 
   // The listener counts liveliness changes and calls the data callback, if one is set; data is

@@ -9,8 +9,9 @@ namespace upwash::dds::detail {
 namespace {
 
 template <class EntityQos>
-void set_partition(EntityQos& qos, const EndpointOptions& options) {
-  if (!options.partition.empty()) qos.partition().push_back(options.partition.c_str());
+void set_partition(EntityQos& qos, const ParticipantOptions& participant, const EndpointOptions& options) {
+  const std::string partition = run_partition(participant.run_id, options.partition);
+  if (!partition.empty()) qos.partition().push_back(partition.c_str());
 }
 
 }  // namespace
@@ -22,7 +23,7 @@ WriterCore::WriterCore(std::shared_ptr<ParticipantCore> participant, Topic topic
   fdds::Topic* topic_entity = participant_->topic(topic);
   fdds::DomainParticipant* dp = participant_->participant;
   fdds::PublisherQos publisher_qos = dp->get_default_publisher_qos();
-  set_partition(publisher_qos, options);
+  set_partition(publisher_qos, participant_->options, options);
   publisher_ = dp->create_publisher(publisher_qos);
   if (publisher_ == nullptr) throw Error(describe("creating a publisher", topic, "Fast DDS refused"));
 
@@ -82,7 +83,7 @@ ReaderCore::ReaderCore(std::shared_ptr<ParticipantCore> participant, Topic topic
   fdds::Topic* topic_entity = participant_->topic(topic);
   fdds::DomainParticipant* dp = participant_->participant;
   fdds::SubscriberQos subscriber_qos = dp->get_default_subscriber_qos();
-  set_partition(subscriber_qos, options);
+  set_partition(subscriber_qos, participant_->options, options);
   subscriber_ = dp->create_subscriber(subscriber_qos);
   if (subscriber_ == nullptr) throw Error(describe("creating a subscriber", topic, "Fast DDS refused"));
 

@@ -122,6 +122,13 @@ std::string_view type_name(Topic topic) noexcept { return row(topic).type_name; 
 
 bool topic_is_keyed(Topic topic) noexcept { return row(topic).keyed; }
 
+std::string run_partition(std::string_view run_id, std::string_view partition) {
+  if (run_id.empty()) return std::string(partition);
+  std::string out = std::string("upwash.run.").append(run_id);
+  if (!partition.empty()) out.append(".").append(partition);
+  return out;
+}
+
 std::string reply_partition(std::string_view follower_id) { return std::string("upwash.reply.").append(follower_id); }
 
 TopicQos topic_qos(Topic topic, const QosOptions& options) {

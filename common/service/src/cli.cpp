@@ -1,5 +1,7 @@
 #include "upwash/service/cli.hpp"
 
+#include <algorithm>
+#include <cctype>
 #include <cstdio>
 #include <iostream>
 
@@ -23,6 +25,14 @@ ServiceCli::ServiceCli(std::string program, const std::string& description)
   app_.add_option("--state-dir", state_dir_,
                   "folder for this process's journal, so that a restart can resume it (upwash-launch gives "
                   "RUN/state); without it the process cannot be resumed");
+  app_.add_option("--run-id", run_id_,
+                  "the run's identity, the same for every process of the run (upwash-launch draws one): runs "
+                  "that share a DDS domain then never see each other's samples")
+      ->check([](const std::string& id) {
+        const bool ok = !id.empty() && id.size() <= 32 &&
+                        std::all_of(id.begin(), id.end(), [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '-'; });
+        return ok ? std::string() : std::string("1 to 32 letters, digits or '-'");
+      });
   app_.add_flag("--resume", resume_,
                 "resume from the journal in --state-dir (a restart after a crash) instead of starting afresh");
   app_.footer(
@@ -51,7 +61,7 @@ int ServiceCli::run(int argc, char** argv, const std::function<int(const Service
   }
   try {
     ServiceContext context{program_,   scenario_path_, config::load_scenario(scenario_path_), domain_,
-                           state_dir_, resume_};
+                           state_dir_, resume_,  run_id_};
     return body(context);
   } catch (const config::ScenarioError& e) {
     std::cerr << program_ << ": " << e.what() << "\n";

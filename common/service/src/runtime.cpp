@@ -30,7 +30,7 @@ ServiceRuntime::ServiceRuntime(const ServiceContext& context, std::string name)
     : context_(context),
       name_(std::move(name)),
       who_(context.program + " " + name_),
-      participant_(dds::ParticipantOptions{context.domain, name_, qos_options(context.scenario)}),
+      participant_(dds::ParticipantOptions{context.domain, name_, qos_options(context.scenario), context.run_id}),
       waitset_(participant_),
       // Wall clock: the clock waits for nobody until the end, so Progress need not be per tick.
       progress_(participant_, name_, context.scenario.clock == config::ClockMode::Wall),
@@ -172,15 +172,16 @@ void ServiceRuntime::peer_lost(const std::string& what) {
   }
 }
 
-void ServiceRuntime::fail(const std::string& reason) {
+void ServiceRuntime::fail(const std::string& reason, int code) {
   if (state_ == RunState::failed) return;
+  failure_code_ = code;
   std::fprintf(stderr, "%s: %s\n", who_.c_str(), reason.c_str());
   state_ = RunState::failed;
 }
 
 int ServiceRuntime::exit_code() {
   invalid_.report();
-  return state_ == RunState::failed ? kExitFailure : kExitOk;
+  return state_ == RunState::failed ? failure_code_ : kExitOk;
 }
 
 }  // namespace upwash::service

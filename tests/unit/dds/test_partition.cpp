@@ -37,5 +37,39 @@ TEST(Partition, AReplyReachesOnlyItsFollowerAndTheRecorder) {
   EXPECT_EQ(default_partition.status().matched_writers, 0);
 }
 
+TEST(Partition, TwoRunsOnOneDomainNeverMeet) {
+  const std::int32_t domain = test_domain(18);
+  auto in_run = [&](const char* name, const char* run) {
+    ParticipantOptions o = options(domain, name);
+    o.run_id = run;
+    return o;
+  };
+  Participant a_clock(in_run("test/a-clock", "run-a"));
+  Participant a_uav(in_run("test/a-uav", "run-a"));
+  Participant b_uav(in_run("test/b-uav", "run-b"));
+  Writer<ClockTick> ticks(a_clock);  // the default partition, inside run a's
+  Reader<ClockTick> a_ticks(a_uav);
+  Reader<ClockTick> b_ticks(b_uav);
+  Writer<Pose> poses(a_uav, {.partition = "upwash.aircraft.leader"});
+  Reader<Pose> a_poses(a_clock, {.partition = "upwash.aircraft.*"});  // wildcards still work
+  Reader<Pose> b_poses(b_uav, {.partition = "upwash.aircraft.*"});
+
+  ASSERT_TRUE(ticks.wait_for_matched(1, kDiscoveryTimeout));
+  ASSERT_TRUE(poses.wait_for_matched(1, kDiscoveryTimeout));
+  const ClockTick tick = make_sample<ClockTick>(1);
+  const Pose pose = make_sample<Pose>(1);
+  ticks.write(tick);
+  poses.write(pose);
+  EXPECT_TRUE(same_samples(take_until(a_ticks, 1, 5s), {tick}));
+  EXPECT_TRUE(same_samples(take_until(a_poses, 1, 5s), {pose}));
+  EXPECT_TRUE(take_until(b_ticks, 1, 300ms).empty()) << "run b got run a's tick";
+  EXPECT_TRUE(take_until(b_poses, 1, 300ms).empty()) << "run b got run a's pose";
+  EXPECT_EQ(ticks.status().matched_readers, 1);
+  EXPECT_EQ(poses.status().matched_readers, 1);
+  EXPECT_EQ(run_partition("r1", ""), "upwash.run.r1");
+  EXPECT_EQ(run_partition("r1", "upwash.reply.f1"), "upwash.run.r1.upwash.reply.f1");
+  EXPECT_EQ(run_partition("", "upwash.reply.f1"), "upwash.reply.f1");
+}
+
 }  // namespace
 }  // namespace upwash::dds::testing

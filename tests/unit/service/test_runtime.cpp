@@ -15,7 +15,7 @@ namespace {
 using namespace std::chrono_literals;
 
 ServiceContext context(std::int32_t domain) {
-  return ServiceContext{"upwash-test", "paper-single", config::paper_single_scenario(), domain, {}, false};
+  return ServiceContext{"upwash-test", "paper-single", config::paper_single_scenario(), domain, {}, false, {}};
 }
 
 TEST(ServiceRuntime, TheStepRunsAtOnceThenOnDataOnAVendorThreadAndEndsTheRunWhenItSaysSo) {

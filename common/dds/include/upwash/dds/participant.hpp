@@ -22,7 +22,16 @@ struct ParticipantOptions {
   std::int32_t domain_id = 0;   ///< 0 .. kMaxDomainId; each test and each run uses its own
   std::string name = "upwash";  ///< shown by discovery tools, e.g. "uav/uav2"
   QosOptions qos{};             ///< deadline and liveliness for every endpoint of this participant
+  /// The run this participant belongs to ("" = none). Every endpoint's partition is then put
+  /// inside the run's (run_partition()), so that two runs on one domain never see each other's
+  /// samples; processes of one run must all be given the same id.
+  std::string run_id{};
 };
+
+/// The partition an endpoint of run `run_id` uses for `partition` ("" = the default one):
+/// "upwash.run.RUN" and "upwash.run.RUN.PARTITION" (wildcards in PARTITION keep working); just
+/// `partition` when `run_id` is "".
+std::string run_partition(std::string_view run_id, std::string_view partition);
 
 /// Membership of one DDS domain. Writers, readers and wait sets are created
 /// on a participant and keep its vendor entity alive, so they may outlive the

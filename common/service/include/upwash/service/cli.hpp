@@ -38,6 +38,9 @@ struct ServiceContext {
   std::filesystem::path state_dir;
   /// Resume from the state in state_dir (a restart); false: start afresh, discarding it.
   bool resume = false;
+  /// The run's identity, the same for all its processes ("" = none): every endpoint's partition
+  /// lies inside the run's (dds::run_partition), so runs sharing a domain never mix.
+  std::string run_id;
 };
 
 /// The common flags plus the service's own, and the mapping of failures to exit codes.
@@ -66,6 +69,7 @@ class ServiceCli {
   std::int32_t domain_ = 0;
   std::string state_dir_;
   bool resume_ = false;
+  std::string run_id_;
 };
 
 }  // namespace upwash::service

@@ -107,9 +107,11 @@ class ServiceRuntime {
   [[nodiscard]] RunState state() const noexcept { return state_; }
   /// True once RunControl start was seen.
   [[nodiscard]] bool started() const noexcept { return started_; }
-  /// Marks the run as failed with `reason` (one line on stderr); wait() then returns failed.
-  void fail(const std::string& reason);
-  /// Prints the dropped-sample counts and returns the exit code of the state (failed: 1, else 0).
+  /// Marks the run as failed with `reason` (one line on stderr); wait() then returns failed and
+  /// exit_code() `code` (kExitFatal: a failure a restart cannot mend, e.g. a stalled run).
+  void fail(const std::string& reason, int code = kExitFailure);
+  /// Prints the dropped-sample counts and returns the exit code of the state (failed: the one
+  /// fail() was given, else 0).
   int exit_code();
 
  private:
@@ -147,7 +149,8 @@ class ServiceRuntime {
   SteadyClock::time_point next_housekeeping_{};
   SteadyClock::time_point last_run_control_{};  ///< when RunControl was last heard
   bool peer_loss_noted_ = false;
-  bool clock_missing_ = false;  ///< lockstep: the clock has been silent for kPeerSilence
+  bool clock_missing_ = false;
+  int failure_code_ = kExitFailure;  ///< lockstep: the clock has been silent for kPeerSilence
 };
 
 }  // namespace upwash::service
