@@ -6,6 +6,7 @@
 #include <utility>
 
 #include "upwash/dds/dds.hpp"
+#include "upwash/flight/fail_safe.hpp"
 #include "upwash/params/numbers.hpp"
 #include "upwash/service/checks.hpp"
 #include "upwash/service/journal.hpp"
@@ -231,6 +232,18 @@ class FollowedIntake {
   Slot start_;
 };
 
+/// The fail-safe's settings for follower `spec` of `sc`.
+flight::FailSafeParams fail_safe_params(const config::Scenario& sc, const config::FollowerSpec& spec) {
+  flight::FailSafeParams p;
+  p.hold_after_s = sc.recovery.hold_after_s;
+  p.stand_off_after_s = sc.recovery.stand_off_after_s;
+  p.outboard_m = sc.recovery.stand_off_outboard_b * sc.span_m();
+  p.rate_mps = sc.recovery.stand_off_rate_mps;
+  p.y_min_m = spec.envelope.y_min_m;
+  p.y_max_m = spec.envelope.y_max_m;
+  return p;
+}
+
 /// A follower: steps with its ESC's command, asks the wake field for its drag, measures it.
 class FollowerNode {
  public:
@@ -249,7 +262,9 @@ class FollowerNode {
         samples_(link_.runtime().participant(), dds::EndpointOptions{service::follower_partition(spec_.id)}),
         commands_(link_.runtime().participant(), dds::EndpointOptions{service::follower_partition(spec_.id)}),
         replies_(link_.runtime().participant(), dds::EndpointOptions{dds::reply_partition(spec_.id)}),
+        status_(link_.runtime().participant(), dds::EndpointOptions{service::follower_partition(spec_.id)}),
         journal_(ctx, link_.runtime().name()),
+        fail_safe_(fail_safe_params(sc_, spec_), sc_.dt_s),
         latest_command_m_(spec_.start_m.y(), spec_.start_m.z()) {
     service::ServiceRuntime& rt = link_.runtime();
     rt.require_matched(samples_, 2);   // its ESC and the recorder
@@ -267,6 +282,7 @@ class FollowerNode {
     service::ServiceRuntime& rt = link_.runtime();
     if (!rt.announce_ready()) return rt.exit_code();
     republish();
+    if (next_ == 0) publish_status(0);
     rt.run([this] { return step(); }, [this] { return deadline(); });
     if (late_ticks_ > 0)
       std::fprintf(stderr, "%s: %llu ticks without a drag reply in time or skipped to catch up (no sample)\n",
@@ -336,6 +352,18 @@ class FollowerNode {
     }
   }
 
+  /// FollowerStatus: the mode entered at tick k and the offset flown then.
+  void publish_status(std::uint64_t k) {
+    dds::FollowerStatus s;
+    s.follower_id = spec_.id;
+    s.tick = k;
+    s.t_s = static_cast<double>(k) * sc_.dt_s;
+    s.mode = static_cast<std::int32_t>(fail_safe_.mode());
+    s.command_y_m = flown_.command_y_m;
+    s.command_z_m = flown_.command_z_m;
+    status_.write(s);
+  }
+
   /// Journals the tick flown last (flown_), once its outcome is known.
   void journal_tick(bool requested, bool measured, double delta_cd, double delta_cl = 0.0) {
     flown_.requested = requested ? 1 : 0;
@@ -385,6 +413,7 @@ class FollowerNode {
       } else if (wall_) {
         latest_command_m_ = service::from_message(c);  // hold-last: the newest command wins
         latest_command_tick_ = c.tick;
+        command_at_s_ = static_cast<double>(current_) * sc_.dt_s;
       } else {
         command_for_next_ = true;
         latest_command_m_ = service::from_message(c);
@@ -465,9 +494,23 @@ class FollowerNode {
     flown_.tick = k;
     if (k >= 1) {  // the same expressions as run_scenario
       const auto [tick, ahead] = followed_.newest_up_to(k - 1);
-      aircraft_->step(latest_command_m_, flight::predict_pose(ahead, tick, k, dt), ahead.velocity_mps, dt);
-      flown_.command_y_m = latest_command_m_.x();
-      flown_.command_z_m = latest_command_m_.y();
+      Eigen::Vector2d command_m = latest_command_m_;
+      if (wall_) {
+        // Wall clock: the fail-safe decides what flies when the inputs are stale or lost.
+        const double t_s = static_cast<double>(k) * dt;
+        const flight::FollowerMode before = fail_safe_.mode();
+        const Eigen::Vector3d at_m = aircraft_->relative_position();
+        command_m = fail_safe_.update(t_s, std::min(command_at_s_, reply_at_s_), static_cast<double>(tick) * dt,
+                                      latest_command_m_, Eigen::Vector2d(at_m.y(), at_m.z()));
+        if (fail_safe_.mode() != before) {
+          flown_.command_y_m = command_m.x();
+          flown_.command_z_m = command_m.y();
+          publish_status(k);
+        }
+      }
+      aircraft_->step(command_m, flight::predict_pose(ahead, tick, k, dt), ahead.velocity_mps, dt);
+      flown_.command_y_m = command_m.x();
+      flown_.command_z_m = command_m.y();
       flown_.ahead_tick = tick;
       flown_.ahead_x_m = ahead.pose.position_m.x();
       flown_.ahead_y_m = ahead.pose.position_m.y();
@@ -493,6 +536,7 @@ class FollowerNode {
     service::to_message(relative_m_, cost, truth, sample_);
     samples_.write(sample_);
     journal_tick(true, true, truth.delta_cd, truth.delta_cl);
+    reply_at_s_ = sample_.t_s;
     awaiting_reply_ = false;
     link_.runtime().progress().set(current_ + 1);
   }
@@ -510,7 +554,11 @@ class FollowerNode {
   dds::Writer<dds::DragSample> samples_;
   dds::Reader<dds::EscCommand> commands_;
   dds::Reader<dds::DragReply> replies_;
+  dds::Writer<dds::FollowerStatus> status_;
   service::JournalOf<FollowerRecord> journal_;
+  flight::FailSafe fail_safe_;
+  double command_at_s_ = 0.0;  ///< wall clock: tick time when the newest command came
+  double reply_at_s_ = 0.0;    ///< wall clock: tick time of the newest reply in time
   FollowerRecord flown_{};  ///< the tick flown last, journalled once its outcome is known
   struct Republished {  ///< a resumed tick's outputs
     FollowerRecord record;

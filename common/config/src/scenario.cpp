@@ -130,6 +130,14 @@ const params::Table<RecoveryPolicy>& recovery_table() {
                 "lockstep: a participant silent this long (dead or frozen) fails the run; until then the run pauses"),
       R::number("stall_timeout_s", &P::stall_timeout_s, "s", Bound::Positive,
                 "lockstep: every participant alive but no tick done for this long fails the run, naming who holds it"),
+      R::number("hold_after_s", &P::hold_after_s, "s", Bound::Positive,
+                "wall clock: a follower without a fresh command or drag reply this long holds its last offset"),
+      R::number("stand_off_after_s", &P::stand_off_after_s, "s", Bound::Positive,
+                "wall clock: still nothing (or no Pose of the aircraft it follows) this long: it stands off"),
+      R::number("stand_off_outboard_b", &P::stand_off_outboard_b, "b", Bound::NonNegative,
+                "the stand-off station: this far outboard of where the follower is, same height, inside its envelope"),
+      R::number("stand_off_rate_mps", &P::stand_off_rate_mps, "m/s", Bound::Positive,
+                "how fast the commanded offset moves to the station and back (rejoin)"),
   });
   return table;
 }
@@ -426,6 +434,8 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& source)
   wake.finish();
   Section recovery = top.child("recovery");
   recovery_table().read(sc.recovery, recovery);
+  if (!(sc.recovery.hold_after_s < sc.recovery.stand_off_after_s))
+    recovery.fail("stand_off_after_s", "must be longer than hold_after_s");
   recovery.finish();
 
   read_leaders(sc, top);

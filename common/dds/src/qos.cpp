@@ -102,6 +102,10 @@ constexpr std::array<TopicRow, kTopicCount> kTopicTable = {{
     // did still learns it has started (or stopped). Not periodic.
     {Topic::RunControl, "upwash/RunControl", "upwash::msg::RunControl", false, Reliability::reliable,
      Durability::transient_local, 1, false},
+    // A follower's fail-safe mode, on change only (docs/PROTOCOL.md, Fail-safe). TRANSIENT_LOCAL
+    // with depth 16 per follower: a late or restarted recorder still learns the recent changes.
+    {Topic::FollowerStatus, "upwash/FollowerStatus", "upwash::msg::FollowerStatus", true, Reliability::reliable,
+     Durability::transient_local, 16, false},
 }};
 
 constexpr bool table_is_in_topic_order() {

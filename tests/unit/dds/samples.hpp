@@ -89,6 +89,10 @@ inline Progress make_sample<Progress>(int s) {
   return {name, tick(s), waiting_for};
 }
 template <>
+inline FollowerStatus make_sample<FollowerStatus>(int s) {
+  return {id(s), tick(s), value(s, 1), s % 4, value(s, 2), value(s, 3)};
+}
+template <>
 inline RunControl make_sample<RunControl>(int s) {
   return {s % 2 == 0 ? run_command::start : run_command::stop, tick(s)};
 }

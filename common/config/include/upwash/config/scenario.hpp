@@ -40,6 +40,11 @@ struct RecoveryPolicy {
   double restart_backoff_s = 0.5;                    ///< first restart's delay; doubles with each [s]
   double missing_timeout_s = 10.0;  ///< lockstep: a silent participant pauses the run this long, then fails it [s]
   double stall_timeout_s = 5.0;     ///< lockstep: everyone alive but no tick done for this long fails the run [s]
+  // The followers' fail-safe (wall clock; flight::FailSafe).
+  double hold_after_s = 0.2;         ///< no fresh command or drag reply this long: hold [s]
+  double stand_off_after_s = 2.0;    ///< still nothing (or no Pose of the followed aircraft): stand off [s]
+  double stand_off_outboard_b = 1.0;  ///< the station, outboard of where the follower is [b]
+  double stand_off_rate_mps = 2.0;    ///< speed of the commanded offset in stand-off and rejoin [m/s]
 };
 
 /// A leader: an aircraft that flies its own path.
