@@ -10,7 +10,7 @@ set_tests_properties(lab_cli_test PROPERTIES TIMEOUT 900)
 if(UPWASH_BUILD_DDS)
   set(domain 150)
   foreach(case same-as-in-process reverse-and-late two-shards wall-clock invalid-data process-dies kill-each kill-two
-               freeze stall two-runs)
+               freeze stall two-runs fail-safe)
     math(EXPR domain "${domain} + 1")
     add_test(NAME distributed_${case}
              COMMAND ${PROJECT_SOURCE_DIR}/tests/netns-run ${CMAKE_CURRENT_SOURCE_DIR}/distributed_run_test.sh

@@ -3,7 +3,7 @@
 # Runs inside tests/netns-run (a private network namespace with only lo), on its own DDS domain.
 # usage: distributed_run_test.sh BUILD_DIR SOURCE_DIR CASE DOMAIN
 #   CASE: same-as-in-process | reverse-and-late | two-shards | wall-clock | invalid-data | process-dies
-#         | kill-each | kill-two | freeze | stall | two-runs
+#         | kill-each | kill-two | freeze | stall | two-runs | fail-safe
 #         | formation-NAME (deploy/scenarios/NAME.yaml, e.g. formation-v5)
 set -uo pipefail
 build="$1"; src="$2"; case_name="$3"; domain="$4"
@@ -157,6 +157,17 @@ assert len(shards)==2 and set().union(*shards.values())=={'0','1'} and all(len(s
     check "stall: the clock names the wait" grep -q "stalled.*waits for Pose(leader, tick 1000)" "$tmp/run/logs/clock.log"
     check "stall: not restarted (a restart cannot mend it)" bash -c "! grep -q 'restarting clock' '$tmp/run.stderr'"
     check "stall: over within 30 s ($took s)" test "$took" -le 30
+    ;;
+  fail-safe)
+    # Wall clock at 1 kHz, two shards (follower2 on the other): follower1's ESC killed at 5 s and
+    # its wake shard at 14 s, each back after the 2.5 s back-off; follower1 holds, stands off,
+    # rejoins and converges again; follower2 is undisturbed (check_fail_safe.py says how).
+    scenario 25 wall
+    printf 'recovery:\n  restart_backoff_s: 2.5\n  stand_off_outboard_b: 0.5\n' >> "$tmp/scenario.yaml"
+    launch_run "$tmp/run" --shards 2 --kill esc/follower1@5000 --kill wake/0@14000; rc=$?
+    check "fail-safe: exit 0" test "$rc" -eq 0
+    check "fail-safe: hold, stand-off, rejoin; keep-out; follower2 undisturbed" \
+      /usr/bin/python3 "$src/tests/integration/check_fail_safe.py" "$tmp/run" 0.25 2.5
     ;;
   two-runs)
     # Two runs on one domain at once stay apart (each its own run id) and each is its in-process run.
