@@ -1,5 +1,11 @@
 #include "recorder_node.hpp"
 
+#include <algorithm>
+#include <atomic>
+#include <functional>
+#include <thread>
+#include <utility>
+#include <cmath>
 #include <cstdio>
 #include <limits>
 #include <memory>
@@ -29,6 +35,44 @@ constexpr std::uint64_t kWallRing = 1024;
 /// later is written as it is (a tick whose reply came late has no sample, and never will).
 constexpr std::uint64_t kWallStaleTicks = 32;
 static_assert(kWallStaleTicks < kWallRing);
+
+/// Runs one job at a time on its own thread: the summary so far, whose optimum search (some 30 ms
+/// with 3 aircraft) would otherwise hold up the step and with it the clock.
+class BackgroundJob {
+ public:
+  BackgroundJob() = default;
+  ~BackgroundJob() {
+    if (worker_.joinable()) worker_.join();
+  }
+  BackgroundJob(const BackgroundJob&) = delete;
+  BackgroundJob& operator=(const BackgroundJob&) = delete;
+
+  /// Starts `job` unless the last one is still running (then this one is skipped: the next will
+  /// be newer). Throws the RunFolderError the last job ended with.
+  void start(std::function<void()> job) {
+    if (running_) return;
+    finish();
+    running_ = true;
+    worker_ = std::thread([this, job = std::move(job)] {
+      try {
+        job();
+      } catch (const sim::RunFolderError& e) {
+        error_ = e.what();
+      }
+      running_ = false;
+    });
+  }
+  /// Waits for the job; throws the RunFolderError it ended with.
+  void finish() {
+    if (worker_.joinable()) worker_.join();
+    if (!error_.empty()) throw sim::RunFolderError(std::exchange(error_, {}));
+  }
+
+ private:
+  std::thread worker_;
+  std::atomic<bool> running_{false};
+  std::string error_;  ///< written by the worker, read after the join
+};
 
 /// What one follower produced for one tick: its sample and reply, and its ESC's command (for the
 /// next tick) and state.
@@ -87,19 +131,36 @@ class RecorderNode {
     }
   }
 
-  /// Records until the run stops, then writes the rest of the run folder; returns the exit code.
+  /// Records until the run stops, then completes the run folder; returns the exit code
+  /// (service::kExitFatal when the folder cannot be written: a full disk).
   int run() {
-    if (rt_.announce_ready()) {
-      rt_.run([this] {
-        take_all();
-        emit_complete();
-        return true;
-      });
-      take_all();  // whatever came with the stop
+    try {
+      if (rt_.announce_ready()) {
+        rt_.run([this] {
+          // The step runs on a vendor thread: a write error ends the run here, not there.
+          try {
+            take_all();
+            emit_complete();
+            return true;
+          } catch (const sim::RunFolderError& e) {
+            fatal_ = e.what();
+            return false;
+          }
+        });
+        if (fatal_.empty()) take_all();  // whatever came with the stop
+      }
+      if (fatal_.empty()) {
+        emit_rest();
+        finish_folder();
+      }
+    } catch (const sim::RunFolderError& e) {
+      fatal_ = e.what();
     }
-    emit_rest();
-    finish_folder();
-    return rt_.exit_code();
+    const int code = rt_.exit_code();
+    if (fatal_.empty()) return code;
+    std::fprintf(stderr, "%s: %s; stopping: the run folder holds %llu whole ticks\n", rt_.who().c_str(), fatal_.c_str(),
+                 static_cast<unsigned long long>(written_));
+    return service::kExitFatal;
   }
 
  private:
@@ -209,9 +270,7 @@ class RecorderNode {
   /// every AircraftInfo, once). In wall-clock runs the ticks that never complete (a late reply:
   /// no sample) are pushed out as stale by accept_tick() and at the end.
   bool complete(std::uint64_t tick) const {
-    if (tick >= ticks_total_) return false;
-    for (const auto& info : infos_held_)
-      if (!info) return false;
+    if (tick >= ticks_total_ || !every_info_held()) return false;
     const std::size_t at = (tick % ring_) * index_.size();
     for (std::size_t m = 0; m < index_.size(); ++m)
       if (!pose_held_[at + m]) return false;
@@ -222,6 +281,10 @@ class RecorderNode {
     return true;
   }
 
+  bool every_info_held() const {
+    return std::all_of(infos_held_.begin(), infos_held_.end(), [](const auto& info) { return info.has_value(); });
+  }
+
   /// Wall clock: every aircraft has gone kWallStaleTicks past `tick`, so what is missing is lost.
   bool stale(std::uint64_t tick) const {
     for (std::uint64_t newest : pose_newest_)
@@ -229,14 +292,32 @@ class RecorderNode {
     return true;
   }
 
+  /// Writes every tick that is complete (wall clock: or stale), hands the rows to the operating
+  /// system, and only then counts them done in the Progress that gates the clock. Once per
+  /// simulated second also fsyncs the CSVs and replaces summary.json with the results so far.
   void emit_complete() {
+    if (!aircraft_written_ && every_info_held()) write_aircraft();
     while (emitted_ < held_until_ && (complete(emitted_) || (wall_ && stale(emitted_)))) emit_tick(emitted_);
-    if (emitted_ != rt_.progress().tick_done()) rt_.progress().advance(emitted_, service::SteadyClock::now());
+    hand_out();
+    if (written_ >= next_sync_) {
+      writer_.sync();
+      summary_so_far_.start(
+          [this, so_far = tally_, ticks = written_]() mutable { write_summary(so_far.finish(ticks)); });
+      next_sync_ = (written_ / ticks_per_sync_ + 1) * ticks_per_sync_;
+    }
+    if (written_ != rt_.progress().tick_done()) rt_.progress().advance(written_, service::SteadyClock::now());
+  }
+
+  /// Hands every emitted row to the operating system.
+  void hand_out() {
+    writer_.write_out();
+    written_ = emitted_;
   }
 
   /// At the end: every tick still held, complete or not (an interrupted or wall-clock run).
   void emit_rest() {
     while (emitted_ < held_until_) emit_tick(emitted_);
+    hand_out();
   }
 
   void emit_tick(std::uint64_t k) {
@@ -302,6 +383,14 @@ class RecorderNode {
       std::fprintf(stderr, "%s: recorded %llu of %llu ticks\n", rt_.who().c_str(),
                    static_cast<unsigned long long>(emitted_), static_cast<unsigned long long>(ticks_total_));
     writer_.close();
+    summary_so_far_.finish();
+    if (!aircraft_written_) write_aircraft();  // with the aircraft that announced themselves
+    // The launcher adds the process list (docs/PROTOCOL.md step 8).
+    write_summary(tally_.finish(ticks_total_));
+  }
+
+  /// aircraft.csv, from every AircraftInfo held (all of them once the first tick is complete).
+  void write_aircraft() {
     std::vector<sim::AircraftRecord> aircraft;
     for (const auto& info : infos_held_)
       if (info)
@@ -315,8 +404,12 @@ class RecorderNode {
                              .area_m2 = info->area_m2,
                              .oswald = info->oswald}});
     sim::write_aircraft(dir_, aircraft);
-    // The launcher adds the process list (docs/PROTOCOL.md step 8).
-    sim::write_summary(dir_, std::string(dds::vendor_name()), {}, sc_, tally_.finish(ticks_total_));
+    aircraft_written_ = true;
+  }
+
+  /// summary.json without the process list (the launcher adds it, docs/PROTOCOL.md step 8).
+  void write_summary(const sim::RunResult& result) {
+    sim::write_summary(dir_, std::string(dds::vendor_name()), {}, sc_, result);
   }
 
   const config::Scenario& sc_;
@@ -341,8 +434,15 @@ class RecorderNode {
   std::vector<bool> pose_held_;
   std::vector<std::uint64_t> pose_newest_;    ///< per aircraft, the newest tick of its Pose held
   std::vector<FollowerTick> follower_slots_;  ///< ring_ ticks x followers
-  std::uint64_t emitted_ = 0;                 ///< ticks written so far: our tick_done
-  std::uint64_t held_until_ = 0;              ///< 1 + the newest tick any sample was held for
+  std::uint64_t emitted_ = 0;                 ///< ticks given to the writer so far
+  std::uint64_t written_ = 0;                 ///< ticks handed to the operating system: our tick_done
+  /// fsync and summary.json once per simulated second (1/dt ticks), at the first tick count past next_sync_.
+  std::uint64_t ticks_per_sync_ = std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::llround(1.0 / sc_.dt_s)));
+  std::uint64_t next_sync_ = ticks_per_sync_;
+  bool aircraft_written_ = false;
+  BackgroundJob summary_so_far_;  ///< summary.json once per simulated second
+  std::string fatal_;             ///< why the run folder can no longer be written (a full disk); empty: it can
+  std::uint64_t held_until_ = 0;  ///< 1 + the newest tick any sample was held for
 
   std::vector<sim::PoseRecord> pose_records_;  ///< reused rows, ids set once
   std::vector<sim::SampleRecord> sample_records_;
@@ -363,6 +463,9 @@ int run_recorder(const service::ServiceContext& ctx, const std::filesystem::path
   std::unique_ptr<sim::RunFolderWriter> writer;
   try {
     writer = std::make_unique<sim::RunFolderWriter>(out_dir, ctx.scenario, sim::RunKind::Distributed);
+  } catch (const sim::RunFolderError& e) {
+    std::fprintf(stderr, "%s: %s\n", ctx.program.c_str(), e.what());
+    return service::kExitFatal;
   } catch (const std::runtime_error& e) {
     throw service::UsageError(std::string("--out: ") + e.what());
   }
