@@ -89,7 +89,9 @@ struct FollowerTick {
 /// in member order, as soon as it is complete (so the files list rows in the in-process order).
 class RecorderNode {
  public:
-  RecorderNode(const service::ServiceContext& ctx, const std::filesystem::path& dir, sim::RunFolderWriter& writer)
+  /// Records into `writer`'s folder `dir`, from tick `recovered.ticks` on (0: a fresh run).
+  RecorderNode(const service::ServiceContext& ctx, const std::filesystem::path& dir, sim::RunFolderWriter& writer,
+               const sim::RecoveredRun& recovered)
       : sc_(ctx.scenario),
         dir_(dir),
         ticks_total_(sc_.ticks()),
@@ -129,6 +131,7 @@ class RecorderNode {
       command_records_.push_back({0, index_.follower_id(i), {}});
       state_records_.push_back({0, index_.follower_id(i), {}});
     }
+    resume_from(recovered);
   }
 
   /// Records until the run stops, then completes the run folder; returns the exit code
@@ -136,6 +139,7 @@ class RecorderNode {
   int run() {
     try {
       if (rt_.announce_ready()) {
+        if (resumed_from_ > 0) rt_.progress().publish(resumed_from_);  // announce_ready() said 0
         rt_.run([this] {
           // The step runs on a vendor thread: a write error ends the run here, not there.
           try {
@@ -203,6 +207,7 @@ class RecorderNode {
       rt_.invalid().drop(Invalid::future_tick, topic, detail);
       return false;
     }
+    if (tick < resumed_from_) return false;  // recorded before a restart: the writers' history, expected
     if (wall_)
       while (tick >= emitted_ + ring_) emit_tick(emitted_);  // we fell a whole ring behind
     if (tick < emitted_) {
@@ -371,11 +376,19 @@ class RecorderNode {
         writer_.on_reply({k, r.follower_id, r.request_id, r.delta_cl, r.delta_cd, r.status, r.shard});
       }
       if (ft.has_sample && ft.has_command && ft.has_state)
-        tally_.add(i, k, sample_records_[i].relative_m, ft.sample.delta_cd_true, command_records_[i].command_m,
+        tally_.add(i, k, sample_records_[i].relative_m, sample_records_[i].delta_cd_true, command_records_[i].command_m,
                    state_records_[i].estimate.covariance);
       ft.has_sample = ft.has_reply = ft.has_command = ft.has_state = false;
     }
     emitted_ = k + 1;
+  }
+
+  /// Takes up where a killed recorder left the folder: the tally replayed from the rows of the
+  /// ticks it holds whole (sim::replay_run feeds it as emit_tick() does), every counter at that tick.
+  void resume_from(const sim::RecoveredRun& run) {
+    sim::replay_run(run, sc_, tally_);
+    emitted_ = written_ = held_until_ = resumed_from_ = run.ticks;
+    next_sync_ = (run.ticks / ticks_per_sync_ + 1) * ticks_per_sync_;
   }
 
   void finish_folder() {
@@ -440,9 +453,10 @@ class RecorderNode {
   std::uint64_t ticks_per_sync_ = std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::llround(1.0 / sc_.dt_s)));
   std::uint64_t next_sync_ = ticks_per_sync_;
   bool aircraft_written_ = false;
-  BackgroundJob summary_so_far_;  ///< summary.json once per simulated second
-  std::string fatal_;             ///< why the run folder can no longer be written (a full disk); empty: it can
-  std::uint64_t held_until_ = 0;  ///< 1 + the newest tick any sample was held for
+  std::uint64_t resumed_from_ = 0;  ///< the first tick this process records (> 0 after a restart)
+  BackgroundJob summary_so_far_;    ///< summary.json once per simulated second
+  std::string fatal_;               ///< why the run folder can no longer be written (a full disk); empty: it can
+  std::uint64_t held_until_ = 0;    ///< 1 + the newest tick any sample was held for
 
   std::vector<sim::PoseRecord> pose_records_;  ///< reused rows, ids set once
   std::vector<sim::SampleRecord> sample_records_;
@@ -461,15 +475,22 @@ class RecorderNode {
 
 int run_recorder(const service::ServiceContext& ctx, const std::filesystem::path& out_dir) {
   std::unique_ptr<sim::RunFolderWriter> writer;
+  sim::RecoveredRun recovered;
   try {
-    writer = std::make_unique<sim::RunFolderWriter>(out_dir, ctx.scenario, sim::RunKind::Distributed);
+    if (ctx.resume) {
+      recovered = sim::recover_run_folder(out_dir, ctx.scenario);
+      std::fprintf(stderr, "%s: resuming %s at tick %llu\n", ctx.program.c_str(), out_dir.c_str(),
+                   static_cast<unsigned long long>(recovered.ticks));
+    }
+    writer = std::make_unique<sim::RunFolderWriter>(out_dir, ctx.scenario, sim::RunKind::Distributed,
+                                                    sim::WriterOptions{.append = ctx.resume, .calls = {}});
   } catch (const sim::RunFolderError& e) {
     std::fprintf(stderr, "%s: %s\n", ctx.program.c_str(), e.what());
     return service::kExitFatal;
   } catch (const std::runtime_error& e) {
     throw service::UsageError(std::string("--out: ") + e.what());
   }
-  return RecorderNode(ctx, out_dir, *writer).run();
+  return RecorderNode(ctx, out_dir, *writer, recovered).run();
 }
 
 }  // namespace upwash::recorder

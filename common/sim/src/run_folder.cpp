@@ -350,26 +350,27 @@ const std::string& id_of(const Record& r) {
 template <class Record>
 struct Table {
   std::filesystem::path path;
-  bool exists = false;
+  const char* header = nullptr;
   std::size_t header_end = 0;  ///< bytes of the header line; 0: no whole header (the file starts again)
   std::vector<Record> rows;
   std::vector<std::size_t> ends;  ///< per row, the byte offset just after it
   std::vector<std::uint64_t> slots;
 };
 
-/// Reads `name`: its header, then rows while each is whole (newline-terminated), parses, names an
+/// Reads `name`: its header, then rows while each is whole (newline-terminated: a kill inside a
+/// write(2) leaves whole rows and at most one partial line without its newline), parses, names an
 /// aircraft of its kind (`followers_only`) and comes after the row before it (tick, member order).
 template <class Record>
 Table<Record> read_table(const std::filesystem::path& dir, const char* name, const char* header,
                          const config::Scenario& sc, bool followers_only) {
   Table<Record> t;
   t.path = dir / name;
+  t.header = header;
   std::ifstream in(t.path, std::ios::binary);
   if (!in) {
     if (std::filesystem::exists(t.path)) fail_io(t.path, "open", errno);
     return t;
   }
-  t.exists = true;
   const std::string text(std::istreambuf_iterator<char>(in), {});
   if (in.bad()) fail_io(t.path, "read", errno);
   const std::string_view all(text);
@@ -421,12 +422,15 @@ std::uint64_t whole_ticks(const Table<Record>& t, std::size_t per_tick, bool loc
   return d;
 }
 
-/// Cuts the table's file and rows to the ticks < `ticks`; returns the rows.
+/// Cuts the table's file to its header and the rows of ticks < `ticks` (a file without a whole
+/// header is written again with just its header); returns those rows.
 template <class Record>
 std::vector<Record> cut_to(Table<Record>& t, std::uint64_t ticks) {
   const auto keep = static_cast<std::size_t>(std::lower_bound(t.slots.begin(), t.slots.end(), ticks) - t.slots.begin());
-  const std::size_t bytes = keep ? t.ends[keep - 1] : t.header_end;
-  if (t.exists && ::truncate(t.path.c_str(), static_cast<off_t>(bytes)) != 0) fail_io(t.path, "truncate", errno);
+  if (t.header_end == 0)
+    replace_file(t.path, std::string(t.header) + "\n");
+  else if (::truncate(t.path.c_str(), static_cast<off_t>(keep ? t.ends[keep - 1] : t.header_end)) != 0)
+    fail_io(t.path, "truncate", errno);
   t.rows.resize(keep);
   return std::move(t.rows);
 }
@@ -434,6 +438,9 @@ std::vector<Record> cut_to(Table<Record>& t, std::uint64_t ticks) {
 }  // namespace
 
 RecoveredRun recover_run_folder(const std::filesystem::path& dir, const config::Scenario& sc) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec) throw RunFolderError(dir.string() + ": cannot be created: " + ec.message());
   const std::filesystem::path scenario_file = dir / "scenario.yaml";
   if (std::ifstream in{scenario_file, std::ios::binary}) {
     const std::string text(std::istreambuf_iterator<char>(in), {});
@@ -457,6 +464,36 @@ RecoveredRun recover_run_folder(const std::filesystem::path& dir, const config::
           cut_to(commands, ticks),
           cut_to(states, ticks),
           cut_to(replies, ticks)};
+}
+
+void replay_run(const RecoveredRun& run, const config::Scenario& sc, RunTally& tally) {
+  const std::size_t followers = sc.followers.size();
+  std::vector<aero::AircraftPose> poses(sc.members());
+  std::vector<const SampleRecord*> samples(followers);
+  std::vector<const CommandRecord*> commands(followers);
+  std::vector<const EscStateRecord*> states(followers);
+  std::size_t next_pose = 0, next_sample = 0, next_command = 0, next_state = 0;
+  // Points at rows[next ..] of tick `tick` by follower (rows are in tick order, then member order).
+  const auto gather = [&](const auto& rows, std::size_t& next, std::uint64_t tick, auto& by_follower) {
+    std::fill(by_follower.begin(), by_follower.end(), nullptr);
+    for (; next < rows.size() && rows[next].tick == tick; ++next)
+      by_follower[static_cast<std::size_t>(sc.find_member(id_of(rows[next]))) - sc.leaders.size()] = &rows[next];
+  };
+  for (std::uint64_t k = 0; k < run.ticks; ++k) {
+    std::size_t poses_held = 0;
+    for (; next_pose < run.poses.size() && run.poses[next_pose].tick == k; ++next_pose, ++poses_held) {
+      const PoseRecord& r = run.poses[next_pose];
+      poses[static_cast<std::size_t>(sc.find_member(r.id))] = {r.position_m, r.yaw_rad};
+    }
+    if (poses_held == poses.size()) tally.add_poses(k, poses);
+    gather(run.samples, next_sample, k, samples);
+    gather(run.commands, next_command, k + 1, commands);  // issued at tick k
+    gather(run.states, next_state, k, states);
+    for (std::size_t i = 0; i < followers; ++i)
+      if (samples[i] && commands[i] && states[i])
+        tally.add(i, k, samples[i]->relative_m, samples[i]->delta_cd_true, commands[i]->command_m,
+                  states[i]->estimate.covariance);
+  }
 }
 
 }  // namespace upwash::sim

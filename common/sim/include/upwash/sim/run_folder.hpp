@@ -118,9 +118,15 @@ struct RecoveredRun {
 /// per-tick CSV, cuts a torn last line (no newline, or a row that does not parse, is out of order
 /// or names an unknown id) and everything after it, takes as complete the ticks D that every file
 /// holds whole (lockstep: every member's or follower's row; wall clock, where a tick may lack rows,
-/// up to the last tick of the file that ends first), truncates every file to the rows of ticks < D
-/// and returns them. A missing folder or file counts as empty (D = 0). Throws RunFolderError when a
+/// up to the last tick of the file that ends first), cuts every file to its header and the rows of
+/// ticks < D, and returns those rows. A missing folder or file counts as empty (D = 0). Throws RunFolderError when a
 /// file cannot be read or truncated, or when the folder's scenario.yaml is another scenario's.
 RecoveredRun recover_run_folder(const std::filesystem::path& dir, const config::Scenario& scenario);
+
+/// Feeds `tally` the ticks 0 .. run.ticks - 1 of `run` as the recorder feeds it from the topics:
+/// the poses of a tick with every aircraft's, each follower's tick with its sample, its command
+/// (for the next tick) and its ESC state. The rows hold the very doubles written, so the tally is
+/// the one the killed recorder had.
+void replay_run(const RecoveredRun& run, const config::Scenario& scenario, RunTally& tally);
 
 }  // namespace upwash::sim
