@@ -29,4 +29,13 @@ if(UPWASH_BUILD_DDS)
                      ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR} formation-${formation} ${domain})
     set_tests_properties(distributed_formation-${formation} PROPERTIES LABELS "${labels}" TIMEOUT 600 RUN_SERIAL TRUE)
   endforeach()
+  # The recorder under faults, its processes started by hand. kill-and-resume is listed once the
+  # per-tick topics keep their history for a late reader and the clock waits for a missing one.
+  foreach(case full-disk)
+    math(EXPR domain "${domain} + 1")
+    add_test(NAME recorder_${case}
+             COMMAND ${PROJECT_SOURCE_DIR}/tests/netns-run ${CMAKE_CURRENT_SOURCE_DIR}/recorder_test.sh
+                     ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR} ${case} ${domain})
+    set_tests_properties(recorder_${case} PROPERTIES LABELS "dds;integration" TIMEOUT 200 RUN_SERIAL TRUE)
+  endforeach()
 endif()
