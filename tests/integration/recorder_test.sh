@@ -13,6 +13,7 @@ bin="$build/services/launch"
 tmp="$(mktemp -d)"
 declare -A pid_of
 cleanup() {
+  [ -n "${RECORDER_TEST_KEEP:-}" ] && cp -r "$tmp" "$RECORDER_TEST_KEEP"
   for p in "${pid_of[@]}"; do kill -9 "$p" 2> /dev/null; done
   wait 2> /dev/null
   mountpoint -q "$tmp/disk" && umount "$tmp/disk"
@@ -92,13 +93,17 @@ case "$case_name" in
   kill-and-resume)
     # kill -9 of the recorder at 10 moments, each time restarted with the same argv plus --resume:
     # the final folder equals the in-process run's, and an uninterrupted run's, byte for byte.
-    scenario 6
+    scenario 12
     "$bin/upwash-lab" sim --scenario "$tmp/scenario.yaml" --out "$tmp/lab" --no-plot > /dev/null
     start_all_but_recorder
     start recorder upwash-recorder --out "$tmp/run"
-    for ((i = 0; i < 300; i++)); do [ "$(wc -l < "$tmp/run/poses.csv" 2> /dev/null || echo 0)" -gt 30 ] && break; sleep 0.1; done
+    rows() { cat "$tmp/run/poses.csv" 2> /dev/null | wc -l; }
     kills=0
     for delay in 0.4 0.9 0.2 1.3 0.05 0.7 0.3 1.1 0.6 0.15; do
+      # Each recorder (the first, or a restarted one once it has matched its peers) records 10
+      # ticks or more, then lives DELAY seconds more: killed at 10 different ticks.
+      from=$(rows)
+      for ((i = 0; i < 300; i++)); do [ "$(rows)" -gt $((from + 30)) ] && break; sleep 0.1; done
       sleep "$delay"
       kill -0 "${pid_of[clock]}" 2> /dev/null || break
       kill -9 "${pid_of[recorder]}"; wait "${pid_of[recorder]}" 2> /dev/null
@@ -110,6 +115,8 @@ case "$case_name" in
     check "the last recorder exits 0" test "$rc" -eq 0
     check "the clock exits 0" wait_for clock
     check "killed 10 times while the run went on" test "$kills" -eq 10
+    grep -h "resuming" "$tmp/logs/recorder.log"
+    check "resumed at 10 different ticks" test "$(grep -o "at tick [0-9]*" "$tmp/logs/recorder.log" | sort -u | wc -l)" -eq 10
     check "every file holds whole rows" whole_rows "$tmp/run"
     check "same poses, samples, commands, states as the in-process run" \
       /usr/bin/python3 "$src/tests/integration/compare_runs.py" "$tmp/lab" "$tmp/run"
