@@ -101,14 +101,14 @@ class EscNode {
     sample.t_s = static_cast<double>(s.tick) * sc_.dt_s;  // as run_scenario computes it
     command_.tick = s.tick + 1;
     service::to_message(seeker_->step(sample), command_);
-    commands_.write(command_);
     state_.tick = s.tick;
     service::to_message(seeker_->estimate(), state_);
+    // Journalled before publishing (docs/PROTOCOL.md, Faults): a kill in between leaves a step
+    // no reader got, which the restart publishes again with the recent ones.
+    journal_.append({s.tick, sample.t_s, sample.position_m.x(), sample.position_m.y(), sample.cost});
+    commands_.write(command_);
     states_.write(state_);
     next_ = s.tick + 1;
-    // After publishing: a kill in between makes the restart step this sample again (same bits)
-    // and publish its command a second time, which the follower drops as a repeat.
-    journal_.append({s.tick, sample.t_s, sample.position_m.x(), sample.position_m.y(), sample.cost});
     rt_.progress().set(next_);  // not in the clock's barrier: carried by the repeats only
   }
 

@@ -125,6 +125,7 @@ class RecorderNode {
     // next EscState, or by the housekeeping wake (25 ms) at the latest.
     rt_.step_on(infos_);
     rt_.step_on(states_);
+    rt_.progress().describe_wait([this] { return missing(emitted_); });
     for (std::size_t m = 0; m < index_.size(); ++m) pose_records_.push_back({0, 0.0, index_.id(m), {}, 0.0});
     for (std::size_t i = 0; i < index_.followers(); ++i) {
       sample_records_.push_back({0, 0.0, index_.follower_id(i), {}, 0.0, 0.0, 0.0});
@@ -284,6 +285,25 @@ class RecorderNode {
       if (!ft.complete()) return false;
     }
     return true;
+  }
+
+  /// What tick `tick` still lacks, in words (the first thing), for a stalled run's report.
+  std::string missing(std::uint64_t tick) const {
+    if (tick >= ticks_total_) return "";
+    for (std::size_t m = 0; m < index_.size(); ++m)
+      if (!infos_held_[m]) return "AircraftInfo(" + index_.id(m) + ")";
+    const std::string at = ", tick " + std::to_string(tick) + ")";
+    for (std::size_t m = 0; m < index_.size(); ++m)
+      if (!pose_held_[(tick % ring_) * index_.size() + m]) return "Pose(" + index_.id(m) + at;
+    for (std::size_t i = 0; i < index_.followers(); ++i) {
+      const FollowerTick& ft = follower_slots_[(tick % ring_) * index_.followers() + i];
+      const std::string& id = index_.follower_id(i);
+      if (!ft.has_reply) return "DragReply(" + id + at;
+      if (!ft.has_sample) return "DragSample(" + id + at;
+      if (!ft.has_state) return "EscState(" + id + at;
+      if (!ft.has_command) return "EscCommand(" + id + ", tick " + std::to_string(tick + 1) + ")";
+    }
+    return "";
   }
 
   bool every_info_held() const {

@@ -163,8 +163,8 @@ class LeaderNode {
       link_.ticks().take();
       for (; next_ < link_.ticks().released(); ++next_) {
         const double t = static_cast<double>(next_) * sc_.dt_s;  // as run_scenario computes it
+        journal_.append({next_});  // first: the restart publishes it again if we die before
         link_.publish_pose(next_, t, flight::path_state(*path_, next_, sc_.dt_s));
-        journal_.append({next_});
       }
       rt.progress().set(next_);  // not in the clock's barrier: carried by the repeats only
       return true;
@@ -534,8 +534,8 @@ class FollowerNode {
     const aero::InducedCoefficients truth = service::from_message(reply);
     const double cost = aircraft_->measure(truth.delta_cd);  // this follower's noise stream, tick by tick
     service::to_message(relative_m_, cost, truth, sample_);
+    journal_tick(true, true, truth.delta_cd, truth.delta_cl);  // first: republished on a restart
     samples_.write(sample_);
-    journal_tick(true, true, truth.delta_cd, truth.delta_cl);
     reply_at_s_ = sample_.t_s;
     awaiting_reply_ = false;
     link_.runtime().progress().set(current_ + 1);

@@ -253,11 +253,15 @@ class WakeNode {
     sv.reply.request_id = sv.request.request_id;
     service::to_message(c, sv.reply);
     sv.reply.status = dds::drag_status::ok;
+    // Journalled before publishing: a kill in between leaves an answer that neither the follower
+    // nor the recorder got, which the restart publishes again with the recent ones (the other
+    // order lost one for good when the recorder died at the same moment: the follower had it and
+    // asked no more).
+    journal_.append({static_cast<std::uint64_t>(&sv - served_.data()), k, sv.reply.request_id, sv.reply.delta_cl,
+                     sv.reply.delta_cd, sv.reply.status});
     sv.writer.write(sv.reply);
     sv.next_tick = k + 1;
     sv.pending = false;
-    journal_.append({static_cast<std::uint64_t>(&sv - served_.data()), k, sv.reply.request_id, sv.reply.delta_cl,
-                     sv.reply.delta_cd, sv.reply.status});
   }
 
   const config::Scenario& sc_;
