@@ -6,7 +6,12 @@
 #include <thread>
 #include <utility>
 #include <cmath>
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
+#include <fcntl.h>
+#include <fstream>
+#include <unistd.h>
 #include <limits>
 #include <memory>
 #include <optional>
@@ -74,6 +79,71 @@ class BackgroundJob {
   std::string error_;  ///< written by the worker, read after the join
 };
 
+/// follower_status.csv: one row per FollowerStatus (a follower's fail-safe mode change, docs/
+/// PROTOCOL.md "Fail-safe") as it comes, handed to the OS with one write(2). Not per tick, so
+/// outside the run folder's tick accounting: on a resume the rows of ticks the folder no longer
+/// holds (>= its resume tick) are cut, and come again from the followers' TRANSIENT_LOCAL history.
+class StatusLog {
+ public:
+  StatusLog(const std::filesystem::path& dir, bool resume, std::uint64_t resume_tick)
+      : path_(dir / "follower_status.csv") {
+    std::string keep = kHeader;
+    if (resume) {
+      std::ifstream in(path_);
+      std::string line;
+      std::getline(in, line);  // the header
+      while (std::getline(in, line) && !in.eof()) {  // a last line without its newline is torn
+        const auto comma = line.find(',');
+        if (comma == std::string::npos) break;
+        try {
+          if (std::stoull(line.substr(0, comma)) >= resume_tick) break;
+        } catch (const std::exception&) {
+          break;
+        }
+        keep += line + "\n";
+      }
+    }
+    fd_ = ::open(path_.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+    if (fd_ < 0) throw sim::RunFolderError(path_.string() + ": cannot be written: " + std::strerror(errno));
+    write_all(keep);
+    resume_tick_ = resume ? resume_tick : 0;
+  }
+  ~StatusLog() {
+    if (fd_ >= 0) {
+      ::fsync(fd_);
+      ::close(fd_);
+    }
+  }
+  StatusLog(const StatusLog&) = delete;
+  StatusLog& operator=(const StatusLog&) = delete;
+
+  /// Appends a row, unless it was kept from before a restart.
+  void append(const dds::FollowerStatus& s) {
+    if (s.tick < resume_tick_) return;
+    static constexpr const char* kModes[] = {"normal", "hold", "stand-off", "rejoin"};
+    const char* mode = s.mode >= 0 && s.mode < 4 ? kModes[s.mode] : "unknown";
+    char row[256];
+    std::snprintf(row, sizeof row, "%llu,%.17g,%s,%s,%.17g,%.17g\n", static_cast<unsigned long long>(s.tick), s.t_s,
+                  s.follower_id.c_str(), mode, s.command_y_m, s.command_z_m);
+    write_all(row);
+  }
+
+ private:
+  static constexpr const char* kHeader = "tick,t,follower_id,mode,command_y,command_z\n";
+  void write_all(const std::string& text) {
+    std::size_t done = 0;
+    while (done < text.size()) {
+      const ssize_t n = ::write(fd_, text.data() + done, text.size() - done);
+      if (n < 0 && errno == EINTR) continue;
+      if (n <= 0) throw sim::RunFolderError(path_.string() + ": write failed: " + std::strerror(errno));
+      done += static_cast<std::size_t>(n);
+    }
+  }
+  std::filesystem::path path_;
+  int fd_ = -1;
+  std::uint64_t resume_tick_ = 0;
+};
+
 /// What one follower produced for one tick: its sample and reply, and its ESC's command (for the
 /// next tick) and state.
 struct FollowerTick {
@@ -106,6 +176,7 @@ class RecorderNode {
         commands_(rt_.participant(), dds::EndpointOptions{std::string(service::kAllFollowerPartitions)}),
         states_(rt_.participant()),
         replies_(rt_.participant(), dds::EndpointOptions{std::string(dds::kAllReplyPartitions)}),
+        statuses_(rt_.participant(), dds::EndpointOptions{std::string(service::kAllFollowerPartitions)}),
         infos_held_(index_.size()),
         ring_(wall_ ? kWallRing : kLockstepRing),
         pose_slots_(ring_ * index_.size()),
@@ -133,6 +204,7 @@ class RecorderNode {
       state_records_.push_back({0, index_.follower_id(i), {}});
     }
     resume_from(recovered);
+    status_log_.emplace(dir_, ctx.resume, resumed_from_);
   }
 
   /// Records until the run stops, then completes the run folder; returns the exit code
@@ -172,6 +244,13 @@ class RecorderNode {
   // ---- taking -----------------------------------------------------------------------------
 
   void take_all() {
+    statuses_.take_each([this](const dds::FollowerStatus& s) {
+      const auto detail = [&] { return s.follower_id + " tick " + std::to_string(s.tick); };
+      if (index_.find_follower(s.follower_id) < 0)
+        return rt_.invalid().drop(Invalid::unknown_id, dds::Topic::FollowerStatus, detail);
+      if (!service::finite(s)) return rt_.invalid().drop(Invalid::non_finite, dds::Topic::FollowerStatus, detail);
+      status_log_->append(s);
+    });
     info_in_.clear();
     infos_.take(info_in_);
     for (const dds::AircraftInfo& a : info_in_) on_info(a);
@@ -460,6 +539,7 @@ class RecorderNode {
   dds::Reader<dds::EscCommand> commands_;
   dds::Reader<dds::EscState> states_;
   dds::Reader<dds::DragReply> replies_;
+  dds::Reader<dds::FollowerStatus> statuses_;
 
   std::vector<std::optional<dds::AircraftInfo>> infos_held_;
   std::uint64_t ring_;                 ///< ticks held
@@ -474,6 +554,7 @@ class RecorderNode {
   std::uint64_t next_sync_ = ticks_per_sync_;
   bool aircraft_written_ = false;
   std::uint64_t resumed_from_ = 0;  ///< the first tick this process records (> 0 after a restart)
+  std::optional<StatusLog> status_log_;
   BackgroundJob summary_so_far_;    ///< summary.json once per simulated second
   std::string fatal_;               ///< why the run folder can no longer be written (a full disk); empty: it can
   std::uint64_t held_until_ = 0;    ///< 1 + the newest tick any sample was held for

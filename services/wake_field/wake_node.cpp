@@ -224,8 +224,13 @@ class WakeNode {
       return;
     }
     if (r.tick < sv.next_tick) return rt_.invalid().drop(Invalid::past_tick, dds::Topic::DragRequest, detail);
-    if (r.tick >= sc_.ticks() || r.tick >= sv.next_tick + kPoseRing)
-      return rt_.invalid().drop(Invalid::future_tick, dds::Topic::DragRequest, detail);
+    if (r.tick >= sc_.ticks()) return rt_.invalid().drop(Invalid::future_tick, dds::Topic::DragRequest, detail);
+    if (r.tick >= sv.next_tick + kPoseRing) {
+      // Wall clock: the follower went on without us (we were down): take it up where it is.
+      // Lockstep never gets this far ahead.
+      if (!wall_) return rt_.invalid().drop(Invalid::future_tick, dds::Topic::DragRequest, detail);
+      sv.next_tick = r.tick;
+    }
     sv.request = r;  // a newer request supersedes one still waiting
     sv.pending = true;
   }

@@ -20,11 +20,12 @@ def fail(msg):
     ok = False
     print("FAIL:", msg)
 
-# The outages: gaps of more than 0.1 s between follower1's consecutive samples.
-ticks = sorted(int(r["tick"]) for r in csv.DictReader(open(f"{run}/drag_samples.csv")) if r["id"] == "follower1")
+# The outages: gaps of more than 0.1 s between follower1's consecutive ESC steps (esc_state.csv has
+# a row when the ESC stepped on a sample, so it shows both the ESC's and the shard's outage).
+ticks = sorted(int(r["tick"]) for r in csv.DictReader(open(f"{run}/esc_state.csv")) if r["id"] == "follower1")
 outages = [(a, b) for a, b in zip(ticks, ticks[1:]) if (b - a) * scenario_dt > 0.1]
 if len(outages) != 2:
-    fail(f"expected 2 outages of follower1's samples, found {len(outages)}: {outages}")
+    fail(f"expected 2 outages of follower1's ESC steps, found {len(outages)}: {outages}")
 
 status = [r for r in csv.DictReader(open(f"{run}/follower_status.csv")) if r["follower_id"] == "follower1"]
 for lost, back in outages:
@@ -60,20 +61,22 @@ for k, p in poses.items():
 print(f"follower1 closest to the leader's tip vortex: {closest_b:.3f} b")
 if closest_b < 0.1: fail(f"follower1 came within {closest_b:.3f} b of the leader's tip vortex")
 
-# follower2 undisturbed: from follower1's first outage on, its distance to its optimum grows by no
-# more than 0.02 b over what it was then (the distance includes its dither, both times).
+# follower2 undisturbed: from the first outage on (or from its convergence, if later), its
+# distance to its optimum grows by no more than 0.02 b over what it was then (dither included).
 f2 = summary["followers"]["follower2"]
 opt = f2["optimum_b"]
-start = outages[0][0] if outages else 0
+start = max(outages[0][0] if outages else 0, round(f2["t_converge_s"] / scenario_dt))
 at_start, worst = None, 0.0
 for r in csv.DictReader(open(f"{run}/drag_samples.csv")):
     if r["id"] != "follower2" or int(r["tick"]) < start: continue
     d = math.hypot(float(r["rel_y"]) / span - opt[0], float(r["rel_z"]) / span - opt[1])
     at_start = d if at_start is None else at_start
     worst = max(worst, d)
-print(f"follower2 from the first outage on: {at_start:.4f} b from its optimum then, at most {worst:.4f} b")
-if not f2["converged"]: fail("follower2 did not converge")
-if worst > at_start + 0.02: fail(f"follower2's distance to its optimum grew by {worst - at_start:.4f} b")
+if not f2["converged"] or at_start is None:
+    fail("follower2 did not converge")
+else:
+    print(f"follower2 from tick {start} on: {at_start:.4f} b from its optimum then, at most {worst:.4f} b")
+    if worst > at_start + 0.02: fail(f"follower2's distance to its optimum grew by {worst - at_start:.4f} b")
 
 f1 = summary["followers"]["follower1"]
 print(f"follower1: converged {f1['converged']}, t_converge {f1['t_converge_s']} s")

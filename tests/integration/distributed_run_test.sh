@@ -159,12 +159,12 @@ assert len(shards)==2 and set().union(*shards.values())=={'0','1'} and all(len(s
     check "stall: over within 30 s ($took s)" test "$took" -le 30
     ;;
   fail-safe)
-    # Wall clock at 1 kHz, two shards (follower2 on the other): follower1's ESC killed at 5 s and
-    # its wake shard at 14 s, each back after the 2.5 s back-off; follower1 holds, stands off,
+    # Wall clock at 1 kHz, two shards (follower2 on the other): follower1's ESC killed at 3 s and
+    # its wake shard at 11 s, each back after the 2.5 s back-off; follower1 holds, stands off,
     # rejoins and converges again; follower2 is undisturbed (check_fail_safe.py says how).
-    scenario 25 wall
+    scenario 28 wall
     printf 'recovery:\n  restart_backoff_s: 2.5\n  stand_off_outboard_b: 0.5\n' >> "$tmp/scenario.yaml"
-    launch_run "$tmp/run" --shards 2 --kill esc/follower1@5000 --kill wake/0@14000; rc=$?
+    launch_run "$tmp/run" --shards 2 --kill esc/follower1@3000 --kill wake/0@11000; rc=$?
     check "fail-safe: exit 0" test "$rc" -eq 0
     check "fail-safe: hold, stand-off, rejoin; keep-out; follower2 undisturbed" \
       /usr/bin/python3 "$src/tests/integration/check_fail_safe.py" "$tmp/run" 0.25 2.5
