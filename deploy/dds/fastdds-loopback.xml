@@ -11,7 +11,12 @@
     - no builtin transports (they would use every interface and multicast);
     - UDPv4 restricted to 127.0.0.1 (interface whitelist), for discovery and
       as a fallback for data;
-    - shared memory (SHM) for data between processes on this host (faster);
+    - no shared memory (SHM) transport, though it is faster (paper-3uav lockstep 1,676 against
+      1,405 ticks/s, one run each, 2026-12-18): a process restarted after a kill -9 (the faults
+      of docs/PROTOCOL.md) takes its predecessor's participant id and SHM port, and its peers'
+      writers then failed to deliver to it, now and then, until the run stalled (1 in 8 restarts
+      here; 0 in 8 over UDP). The transport stays declared below for anyone who runs without
+      restarts and wants the speed: add it to userTransports.
     - discovery by unicast to 127.0.0.1 (initial peer) and no multicast
       locators at all, so it needs no multicast route and sends nothing to
       239.255.0.1. Without the initial peer the whitelist alone still sends
@@ -44,7 +49,6 @@
       <rtps>
         <useBuiltinTransports>false</useBuiltinTransports>
         <userTransports>
-          <transport_id>upwash_shm</transport_id>
           <transport_id>upwash_udp_loopback</transport_id>
         </userTransports>
         <builtin>

@@ -50,6 +50,11 @@ class ClockNode {
     for (std::size_t i = 0; i < expected_.size(); ++i) by_name_.emplace(expected_[i].name, i);
     rt_.step_on(progress_in_);
     tick_.final_tick = ticks_total_ - 1;
+    // The newest Tick again while the run waits: a restarted participant whose TRANSIENT_LOCAL
+    // Tick did not arrive (Fast DDS, ServiceRuntime::repeat_while_waiting) would wait for ever.
+    rt_.repeat_while_waiting([this] {
+      if (next_tick_ > 0) publish_tick(next_tick_ - 1);
+    });
   }
 
   /// Waits for everyone, runs the ticks, stops the run; returns the exit code.

@@ -52,11 +52,9 @@ class EscNode {
     if (!rt_.announce_ready()) return rt_.exit_code();
     // Resumed: our history died with us, so a reader that died with us too (our follower, the
     // recorder) would never get the recent commands and states: published again (readers drop
-    // the repeats).
-    for (std::uint64_t k = next_ - std::min<std::uint64_t>(next_, recent_.size()); k < next_; ++k) {
-      commands_.write(recent_[k % recent_.size()].command);
-      states_.write(recent_[k % recent_.size()].state);
-    }
+    // the repeats); and again whenever the run waits (ServiceRuntime::repeat_while_waiting).
+    publish_recent();
+    rt_.repeat_while_waiting([this] { publish_recent(); });
     rt_.run([this] {
       samples_.take_each([this](const dds::DragSample& s) { on_sample(s); });
       return true;
@@ -65,6 +63,16 @@ class EscNode {
   }
 
  private:
+  /// The last kTickHistoryDepth steps' commands and states, again.
+  void publish_recent() {
+    for (std::uint64_t k = next_ - std::min<std::uint64_t>(next_, recent_.size()); k < next_; ++k) {
+      const Republished& r = recent_[k % recent_.size()];
+      if (r.state.tick != k || r.command.follower_id.empty()) continue;  // wall clock: a tick without a sample
+      commands_.write(r.command);
+      states_.write(r.state);
+    }
+  }
+
   /// A restart: steps the controller through every journalled sample again (the outputs were
   /// published then), so that estimate, covariance, counters, dither phase and last command are
   /// exactly as they were; the next sample comes from the follower's history.
@@ -108,6 +116,7 @@ class EscNode {
     journal_.append({s.tick, sample.t_s, sample.position_m.x(), sample.position_m.y(), sample.cost});
     commands_.write(command_);
     states_.write(state_);
+    recent_[s.tick % recent_.size()] = {command_, state_};
     next_ = s.tick + 1;
     rt_.progress().set(next_);  // not in the clock's barrier: carried by the repeats only
   }
@@ -128,7 +137,7 @@ class EscNode {
     dds::EscCommand command;
     dds::EscState state;
   };
-  std::array<Republished, dds::kTickHistoryDepth> recent_{};  ///< a resume's last steps, by tick
+  std::array<Republished, dds::kTickHistoryDepth> recent_{};  ///< the last steps' outputs, by tick
   std::uint64_t next_ = 0;
 };
 

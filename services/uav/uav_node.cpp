@@ -156,9 +156,10 @@ class LeaderNode {
     service::ServiceRuntime& rt = link_.runtime();
     if (!rt.announce_ready()) return rt.exit_code();
     // Resumed: our history died with us, so a reader that died with us too (a follower, the
-    // recorder) would never get our recent poses: published again (the readers drop repeats).
-    for (std::uint64_t k = next_ - std::min<std::uint64_t>(next_, dds::kTickHistoryDepth); k < next_; ++k)
-      link_.publish_pose(k, static_cast<double>(k) * sc_.dt_s, flight::path_state(*path_, k, sc_.dt_s));
+    // recorder) would never get our recent poses: published again (the readers drop repeats);
+    // and again whenever the run waits (ServiceRuntime::repeat_while_waiting).
+    publish_recent();
+    rt.repeat_while_waiting([this] { publish_recent(); });
     rt.run([this, &rt] {
       link_.ticks().take();
       for (; next_ < link_.ticks().released(); ++next_) {
@@ -173,6 +174,12 @@ class LeaderNode {
   }
 
  private:
+  /// The last kTickHistoryDepth poses, again.
+  void publish_recent() {
+    for (std::uint64_t k = next_ - std::min<std::uint64_t>(next_, dds::kTickHistoryDepth); k < next_; ++k)
+      link_.publish_pose(k, static_cast<double>(k) * sc_.dt_s, flight::path_state(*path_, k, sc_.dt_s));
+  }
+
   const config::Scenario& sc_;
   std::unique_ptr<flight::LeaderPath> path_;
   AircraftLink link_;
@@ -282,6 +289,7 @@ class FollowerNode {
     service::ServiceRuntime& rt = link_.runtime();
     if (!rt.announce_ready()) return rt.exit_code();
     republish();
+    rt.repeat_while_waiting([this] { republish(); });
     if (next_ == 0) publish_status(0);
     rt.run([this] { return step(); }, [this] { return deadline(); });
     if (late_ticks_ > 0)
@@ -335,12 +343,16 @@ class FollowerNode {
                    static_cast<unsigned long long>(next_));
   }
 
-  /// After a resume: publishes the recent journalled ticks' Poses and DragSamples again. Our
-  /// history died with us, so a reader that died with us too (our ESC, a follower behind us, the
-  /// recorder) would never get them; the readers drop the repeats.
+  /// Publishes the recent ticks' Poses and DragSamples again (and the Pose of a tick whose reply
+  /// it awaits): after a resume, as our history died with us, so a reader that died with us too
+  /// (our ESC, a follower behind us, the recorder) would never get them; and whenever the run
+  /// waits (ServiceRuntime::repeat_while_waiting). The readers drop the repeats.
   void republish() {
+    if (awaiting_reply_)
+      link_.publish_pose(current_, static_cast<double>(current_) * sc_.dt_s, aircraft_->state());
     for (std::uint64_t k = next_ - std::min<std::uint64_t>(next_, recent_.size()); k < next_; ++k) {
       const Republished& r = recent_[k % recent_.size()];
+      if (r.record.tick != k || (k == current_ && awaiting_reply_)) continue;
       const double t_s = static_cast<double>(k) * sc_.dt_s;
       link_.publish_pose(k, t_s, r.state);
       if (!r.record.measured) continue;
@@ -536,6 +548,7 @@ class FollowerNode {
     service::to_message(relative_m_, cost, truth, sample_);
     journal_tick(true, true, truth.delta_cd, truth.delta_cl);  // first: republished on a restart
     samples_.write(sample_);
+    recent_[current_ % recent_.size()] = {flown_, aircraft_->state(), relative_m_, cost};
     reply_at_s_ = sample_.t_s;
     awaiting_reply_ = false;
     link_.runtime().progress().set(current_ + 1);
@@ -560,13 +573,13 @@ class FollowerNode {
   double command_at_s_ = 0.0;  ///< wall clock: tick time when the newest command came
   double reply_at_s_ = 0.0;    ///< wall clock: tick time of the newest reply in time
   FollowerRecord flown_{};  ///< the tick flown last, journalled once its outcome is known
-  struct Republished {  ///< a resumed tick's outputs
+  struct Republished {  ///< a tick's outputs, to publish again
     FollowerRecord record;
     flight::AircraftState state;
     Eigen::Vector3d relative_m;
     double cost;
   };
-  std::array<Republished, dds::kTickHistoryDepth> recent_{};  ///< the last resumed ticks, by tick
+  std::array<Republished, dds::kTickHistoryDepth> recent_{};  ///< the last measured ticks, by tick
 
   std::uint64_t next_ = 0;     ///< the next tick to begin
   std::uint64_t current_ = 0;  ///< the tick begun last

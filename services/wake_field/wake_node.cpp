@@ -98,19 +98,10 @@ class WakeNode {
   int run() {
     if (!rt_.announce_ready()) return rt_.exit_code();
     // Resumed: our history died with us, so a reader that died with us too (the recorder) would
-    // never get the recent replies: published again (the readers keep the first of each tick).
-    for (Served& sv : served_)
-      for (std::uint64_t k = sv.next_tick - std::min<std::uint64_t>(sv.next_tick, sv.recent.size()); k < sv.next_tick;
-           ++k) {
-        const AnswerRecord& a = sv.recent[k % sv.recent.size()];
-        dds::DragReply r = sv.reply;
-        r.tick = a.tick;
-        r.request_id = a.request_id;
-        r.delta_cl = a.delta_cl;
-        r.delta_cd = a.delta_cd;
-        r.status = a.status;
-        sv.writer.write(r);
-      }
+    // never get the recent replies: published again (the readers keep the first of each tick);
+    // and again whenever the run waits (ServiceRuntime::repeat_while_waiting).
+    publish_recent();
+    rt_.repeat_while_waiting([this] { publish_recent(); });
     rt_.run([this] {
       take_infos();
       if (served_.empty()) return true;
@@ -133,7 +124,7 @@ class WakeNode {
     std::size_t member;                  ///< index in members_
     dds::Writer<dds::DragReply> writer;  ///< in the follower's reply partition
     std::uint64_t next_tick = 0;         ///< lowest tick not answered yet
-    std::array<AnswerRecord, dds::kTickHistoryDepth> recent{};  ///< a resume's last answers, by tick
+    std::array<AnswerRecord, dds::kTickHistoryDepth> recent{};  ///< the last answers, by tick
     bool pending = false;                ///< `request` waits for poses
     dds::DragRequest request;
     dds::DragReply reply;  ///< the last answer, for repeated requests
@@ -142,6 +133,23 @@ class WakeNode {
     std::uint64_t tick = kNoTick;
     aero::AircraftPose pose;
   };
+
+  /// The last kTickHistoryDepth answers to each follower, again.
+  void publish_recent() {
+    for (Served& sv : served_)
+      for (std::uint64_t k = sv.next_tick - std::min<std::uint64_t>(sv.next_tick, sv.recent.size()); k < sv.next_tick;
+           ++k) {
+        const AnswerRecord& a = sv.recent[k % sv.recent.size()];
+        if (a.tick != k || a.request_id == 0) continue;  // wall clock: a tick not asked about
+        dds::DragReply r = sv.reply;
+        r.tick = a.tick;
+        r.request_id = a.request_id;
+        r.delta_cl = a.delta_cl;
+        r.delta_cd = a.delta_cd;
+        r.status = a.status;
+        sv.writer.write(r);
+      }
+  }
 
   /// What the lowest open request waits for, in words, for a stalled run's report.
   std::string wait_reason() {
@@ -262,8 +270,10 @@ class WakeNode {
     // nor the recorder got, which the restart publishes again with the recent ones (the other
     // order lost one for good when the recorder died at the same moment: the follower had it and
     // asked no more).
-    journal_.append({static_cast<std::uint64_t>(&sv - served_.data()), k, sv.reply.request_id, sv.reply.delta_cl,
-                     sv.reply.delta_cd, sv.reply.status});
+    const AnswerRecord answer{static_cast<std::uint64_t>(&sv - served_.data()), k, sv.reply.request_id,
+                              sv.reply.delta_cl, sv.reply.delta_cd, sv.reply.status};
+    journal_.append(answer);
+    sv.recent[k % sv.recent.size()] = answer;
     sv.writer.write(sv.reply);
     sv.next_tick = k + 1;
     sv.pending = false;

@@ -30,9 +30,8 @@ if(UPWASH_BUILD_DDS)
                      ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR} formation-${formation} ${domain})
     set_tests_properties(distributed_formation-${formation} PROPERTIES LABELS "${labels}" TIMEOUT 600 RUN_SERIAL TRUE)
   endforeach()
-  # The recorder under faults, its processes started by hand. kill-and-resume is listed once the
-  # per-tick topics keep their history for a late reader and the clock waits for a missing one.
-  foreach(case full-disk)
+  # The recorder under faults, its processes started by hand.
+  foreach(case full-disk kill-and-resume)
     math(EXPR domain "${domain} + 1")
     add_test(NAME recorder_${case}
              COMMAND ${PROJECT_SOURCE_DIR}/tests/netns-run ${CMAKE_CURRENT_SOURCE_DIR}/recorder_test.sh

@@ -65,9 +65,10 @@ for path in glob.glob(os.path.join(sys.argv[1], "*.csv")):
     for line in lines[1:]:
         f = line.split(",")
         assert len(f) == len(header), (path, line)
-        [float(x) for i, x in enumerate(f) if header[i] not in ("id", "role", "leader_id", "follower_id")]
+        [float(x) for i, x in enumerate(f) if header[i] not in ("id", "role", "leader_id", "follower_id", "mode")]
         if header[0] == "tick":
-            key = (int(f[0]), f[header.index("id") if "id" in header else 1])
+            name = "id" if "id" in header else "follower_id" if "follower_id" in header else None
+            key = (int(f[0]), f[header.index(name)] if name else f[1])
             assert key not in seen and key[0] >= last, (path, "repeated or out of order", line)
             seen.add(key)
             last = key[0]

@@ -142,6 +142,15 @@ void ServiceRuntime::housekeeping(SteadyClock::time_point now) {
     }
   }
   if (!started_ || state_ != RunState::running) return;
+  if (repeat_) {
+    if (progress_.tick_done() != repeat_seen_done_) {
+      repeat_seen_done_ = progress_.tick_done();
+      repeat_due_ = now + kRepeatWhileWaiting;
+    } else if (now >= repeat_due_) {
+      repeat_();
+      repeat_due_ = now + kRepeatWhileWaiting;
+    }
+  }
   const auto silent = now - last_run_control_;
   if (context_.scenario.clock == config::ClockMode::Wall) {
     if (silent > kPeerSilence)

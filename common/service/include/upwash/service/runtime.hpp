@@ -40,6 +40,8 @@ inline constexpr std::chrono::milliseconds kPeerSilence{1000};
 /// How often the clock repeats RunControl{start} while the run goes on, so that every process can
 /// tell that the clock is still there.
 inline constexpr std::chrono::milliseconds kRunControlRepeat{250};
+/// A node whose Progress has not moved for this long repeats its recent outputs (repeat_while_waiting).
+inline constexpr std::chrono::milliseconds kRepeatWhileWaiting{200};
 
 /// DDS QoS choices of a run; every process of the run derives the same from the scenario.
 dds::QosOptions qos_options(const config::Scenario& scenario);
@@ -78,6 +80,14 @@ class ServiceRuntime {
   [[nodiscard]] InvalidData& invalid() noexcept { return invalid_; }
   /// This participant's Progress.
   [[nodiscard]] ProgressReporter& progress() noexcept { return progress_; }
+
+  /// While the run goes on and this participant's tick_done has not moved for kRepeatWhileWaiting,
+  /// `repeat` is called (on run()'s thread, under the step lock), and again every
+  /// kRepeatWhileWaiting: the node publishes its recent outputs again. A reader that lost them (it
+  /// was restarted and its writer's history did not reach it: Fast DDS 2.9 fails to deliver
+  /// TRANSIENT_LOCAL history to a late reader now and then, eProsima/Fast-DDS#3822) gets them
+  /// then; the readers drop the repeats. Costs nothing while the run advances.
+  void repeat_while_waiting(std::function<void()> repeat) { repeat_ = std::move(repeat); }
 
   /// Before ready, `writer` must have matched at least `readers` readers: a volatile sample written
   /// before its reader is matched on the writer's side is never delivered to that reader.
@@ -150,7 +160,10 @@ class ServiceRuntime {
   SteadyClock::time_point last_run_control_{};  ///< when RunControl was last heard
   bool peer_loss_noted_ = false;
   bool clock_missing_ = false;
-  int failure_code_ = kExitFailure;  ///< lockstep: the clock has been silent for kPeerSilence
+  int failure_code_ = kExitFailure;
+  std::function<void()> repeat_;
+  std::uint64_t repeat_seen_done_ = 0;        ///< tick_done when last looked
+  SteadyClock::time_point repeat_due_{};      ///< when to repeat if it has not moved  ///< lockstep: the clock has been silent for kPeerSilence
 };
 
 }  // namespace upwash::service
