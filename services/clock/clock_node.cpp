@@ -41,6 +41,7 @@ class ClockNode {
         heard_at_(expected_.size()),
         lost_(expected_.size(), false),
         waiting_for_(expected_.size()),
+        silent_since_(expected_.size()),
         missing_timeout_(seconds(sc_.recovery.missing_timeout_s)),
         stall_timeout_(seconds(sc_.recovery.stall_timeout_s)),
         rt_(ctx, std::string(service::kClockName)),
@@ -160,9 +161,11 @@ class ClockNode {
       const std::string& name = expected_[i].name;
       if (lost_[i] && silent <= service::kPeerSilence) {
         lost_[i] = false;
-        std::fprintf(stderr, "%s: %s is back; the run goes on\n", rt_.who().c_str(), name.c_str());
+        std::fprintf(stderr, "%s: %s is back after %.2f s; the run goes on\n", rt_.who().c_str(), name.c_str(),
+                     std::chrono::duration<double>(now - silent_since_[i]).count());
       } else if (!lost_[i] && silent > service::kPeerSilence) {
         lost_[i] = true;
+        silent_since_[i] = heard_at_[i];
         if (wall_) {
           rt_.peer_lost(name + " has been silent for " + std::to_string(service::kPeerSilence.count()) +
                         " ms after the start (its process died or stopped answering)");
@@ -264,6 +267,7 @@ class ClockNode {
   std::vector<SteadyClock::time_point> heard_at_;  ///< when each participant's Progress last came
   std::vector<bool> lost_;                         ///< silent for kPeerSilence: missing (lockstep)
   std::vector<std::string> waiting_for_;           ///< what each said it waits for, last
+  std::vector<SteadyClock::time_point> silent_since_;  ///< a missing one: when it was last heard before
   SteadyClock::duration missing_timeout_;
   SteadyClock::duration stall_timeout_;
   std::uint64_t progress_done_ = 0;                ///< barrier_done() when last looked

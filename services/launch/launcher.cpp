@@ -168,6 +168,7 @@ class ClockOutput {
       const std::string line = pending_.substr(0, nl);
       log_ << line << "\n";
       unsigned long a = 0, b = 0;
+      if (line == "done") done_ = true;
       if (std::sscanf(line.c_str(), "progress %lu/%lu", &a, &b) == 2) {
         done_ticks_ = a;
         total_ticks_ = b;
@@ -178,6 +179,8 @@ class ClockOutput {
 
   /// Ends the progress line.
   void finish() { progress_.finish(); }
+  /// True once the clock said the run is over (it has published the stop).
+  [[nodiscard]] bool done() const noexcept { return done_; }
   /// The ticks done as last reported.
   [[nodiscard]] unsigned long done_ticks() const noexcept { return done_ticks_; }
   /// "tick DONE/TICKS" as last reported.
@@ -192,6 +195,7 @@ class ClockOutput {
   std::string pending_;
   unsigned long done_ticks_ = 0;
   unsigned long total_ticks_;
+  bool done_ = false;
 };
 
 /// A run id: 12 random hex digits (one run in 2^48 would share another's by chance).
@@ -302,7 +306,7 @@ std::vector<std::string> restart_argv(const std::vector<std::string>& argv) {
 /// failed ("" if nothing failed) and sets `all_done` when every child has been started and has
 /// exited.
 std::string check_children(std::vector<ChildProcess>& children, const config::RecoveryPolicy& policy,
-                           unsigned long tick, double now_s, bool& all_done) {
+                           unsigned long tick, bool run_over, double now_s, bool& all_done) {
   std::string failure;
   all_done = true;
   for (ChildProcess& c : children) {
@@ -314,7 +318,9 @@ std::string check_children(std::vector<ChildProcess>& children, const config::Re
       c.deaths.push_back({tick, c.exit_code, now_s});
       std::fprintf(stderr, "[launch] %s (pid %d) %s at tick %lu\n", c.name.c_str(), static_cast<int>(c.pid),
                    describe_status(c.exit_code).c_str(), tick);
-      if (restartable(policy, c)) {
+      // Once the clock has published the stop, nothing is restarted: the others are exiting, and
+      // a restarted clock would wait for them for ever.
+      if (!run_over && restartable(policy, c)) {
         const double backoff_s = policy.restart_backoff_s * static_cast<double>(1 << c.restarts);
         ++c.restarts;
         std::fprintf(stderr, "[launch] restarting %s (%d of %d) in %.2f s, resuming from its state\n",
@@ -328,7 +334,9 @@ std::string check_children(std::vector<ChildProcess>& children, const config::Re
       }
     }
     all_done &= c.finished;
-    if (c.finished && c.exit_code != 0 && failure.empty())
+    // The clock may go once it has published the stop (its death is still recorded).
+    const bool after_its_work = run_over && c.program == service::Program::clock;
+    if (c.finished && c.exit_code != 0 && !after_its_work && failure.empty())
       failure = c.name + " (pid " + std::to_string(c.pid) + ") failed: " + describe_status(c.exit_code) +
                 (c.restarts > 0 ? " after " + std::to_string(c.restarts) + " restarts" : "");
   }
@@ -393,9 +401,9 @@ std::string supervise(std::vector<ChildProcess>& children, const LaunchOptions& 
   for (;;) {
     start_due(children, logs, clock.write_end(), seconds_since(t0));
     clock.read(100, t0);
-    test_signals.send_due(children, clock.done_ticks(), seconds_since(t0));
+    if (!clock.done()) test_signals.send_due(children, clock.done_ticks(), seconds_since(t0));
     bool all_done = false;
-    failure = check_children(children, sc.recovery, clock.done_ticks(), seconds_since(t0), all_done);
+    failure = check_children(children, sc.recovery, clock.done_ticks(), clock.done(), seconds_since(t0), all_done);
     if (!failure.empty() || all_done) break;
     if (g_stop_signal) {
       failure = std::string("interrupted by ") + strsignal(g_stop_signal);

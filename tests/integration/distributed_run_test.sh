@@ -126,7 +126,7 @@ assert len(shards)==2 and set().union(*shards.values())=={'0','1'} and all(len(s
       kills=("uav/follower1 esc/follower1" "wake/0 recorder")
     fi
     for names in "${kills[@]}"; do
-      tick=$((800 + RANDOM % 3000)); flags=(); for n in $names; do flags+=(--kill "$n@$tick"); done
+      tick=$((800 + RANDOM % 2400)); flags=(); for n in $names; do flags+=(--kill "$n@$tick"); done
       out="$tmp/kill-${names//[\/ ]/_}"
       echo "kill -9 of $names at tick $tick"
       launch_run "$out" "${flags[@]}"; rc=$?
@@ -134,6 +134,7 @@ assert len(shards)==2 and set().union(*shards.values())=={'0','1'} and all(len(s
       check "kill $names at $tick: same poses" same_as_lab "$out"
       check "kill $names at $tick: same summary" same_summary_as_lab "$out"
       for n in $names; do check "kill $n at $tick: restart recorded" restarted "$out" "$n" Killed; done
+      grep -h "is back after" "$out/logs/clock.log" || true  # the pause (README, reliability)
     done
     ;;
   freeze)

@@ -31,6 +31,10 @@ scenario() {  # scenario DURATION_S: paper-3uav, lockstep, shortened
     "$src/deploy/scenarios/paper-3uav.yaml" > "$tmp/scenario.yaml"
 }
 mkdir -p "$tmp/logs"
+# The shipped loopback profile, as upwash-launch gives every process (the vendors' defaults put
+# Fast DDS data on SHM, over which a restarted process sometimes got nothing more: DDS-NOTES.md).
+export FASTRTPS_DEFAULT_PROFILES_FILE="$src/deploy/dds/fastdds-loopback.xml"
+export CYCLONEDDS_URI="file://$src/deploy/dds/cyclonedds-loopback.xml"
 start() {  # start NAME PROGRAM [ARG...]: one process of the run, its log in $tmp/logs/NAME.log
   local name="$1" program="$2"; shift 2
   "$bin/$program" --scenario "$tmp/scenario.yaml" --domain "$domain" "$@" >> "$tmp/logs/${name//\//_}.log" 2>&1 &
@@ -94,7 +98,8 @@ case "$case_name" in
   kill-and-resume)
     # kill -9 of the recorder at 10 moments, each time restarted with the same argv plus --resume:
     # the final folder equals the in-process run's, and an uninterrupted run's, byte for byte.
-    scenario 12
+    # 30 s: long enough on Cyclone (about 2,500 ticks/s here) for the 10 kills.
+    scenario 30
     "$bin/upwash-lab" sim --scenario "$tmp/scenario.yaml" --out "$tmp/lab" --no-plot > /dev/null
     start_all_but_recorder
     start recorder upwash-recorder --out "$tmp/run"
