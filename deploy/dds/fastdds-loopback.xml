@@ -52,18 +52,6 @@
           <transport_id>upwash_udp_loopback</transport_id>
         </userTransports>
         <builtin>
-          <!-- A killed participant is forgotten after 3 s, not Fast DDS's default 20 s: its
-               restarted successor takes its participant id and ports, and while the dead one's
-               proxies lingered, writers sometimes delivered nothing to the new one (docs/
-               PROTOCOL.md, Faults). Announced every 1 s so that a live one never lapses. -->
-          <discovery_config>
-            <leaseDuration>
-              <sec>3</sec>
-            </leaseDuration>
-            <leaseAnnouncement>
-              <sec>1</sec>
-            </leaseAnnouncement>
-          </discovery_config>
           <!-- Discovery traffic: unicast on loopback only, no multicast locator. -->
           <metatrafficUnicastLocatorList>
             <locator>

@@ -103,8 +103,9 @@ class AircraftLink {
         info_(rt_.participant()),
         poses_(rt_.participant(), dds::EndpointOptions{service::aircraft_partition(id)}),
         ticks_(rt_),
-        faults_(rt_.participant(), ctx.scenario, id, fault, rt_.who()) {
-    info_.write(info);  // transient-local: late joiners get it too
+        faults_(rt_.participant(), ctx.scenario, id, fault, rt_.who()),
+        info_sample_(info) {
+    info_.write(info);  // transient-local: late joiners get it too (and the repeats, for Fast DDS)
     pose_.id = id;
     // Who reads our poses: the recorder, the wake-field service when there is a follower, and
     // every follower that flies behind us.
@@ -117,6 +118,9 @@ class AircraftLink {
   [[nodiscard]] service::ServiceRuntime& runtime() noexcept { return rt_; }
   [[nodiscard]] TickIntake& ticks() noexcept { return ticks_; }
   [[nodiscard]] const TickIntake& ticks() const noexcept { return ticks_; }
+
+  /// AircraftInfo again (a repeat while the run waits: ServiceRuntime::repeat_while_waiting).
+  void republish_info() { info_.write(info_sample_); }
 
   /// Injects the faults due at `tick`, then publishes the aircraft's state at it.
   void publish_pose(std::uint64_t tick, double t_s, const flight::AircraftState& state) {
@@ -133,6 +137,7 @@ class AircraftLink {
   dds::Writer<dds::Pose> poses_;
   TickIntake ticks_;
   FaultInjector faults_;
+  dds::AircraftInfo info_sample_;
   dds::Pose pose_;
 };
 
@@ -174,8 +179,9 @@ class LeaderNode {
   }
 
  private:
-  /// The last kTickHistoryDepth poses, again.
+  /// The last kTickHistoryDepth poses (and AircraftInfo), again.
   void publish_recent() {
+    link_.republish_info();
     for (std::uint64_t k = next_ - std::min<std::uint64_t>(next_, dds::kTickHistoryDepth); k < next_; ++k)
       link_.publish_pose(k, static_cast<double>(k) * sc_.dt_s, flight::path_state(*path_, k, sc_.dt_s));
   }
@@ -348,6 +354,7 @@ class FollowerNode {
   /// (our ESC, a follower behind us, the recorder) would never get them; and whenever the run
   /// waits (ServiceRuntime::repeat_while_waiting). The readers drop the repeats.
   void republish() {
+    link_.republish_info();
     if (awaiting_reply_)
       link_.publish_pose(current_, static_cast<double>(current_) * sc_.dt_s, aircraft_->state());
     for (std::uint64_t k = next_ - std::min<std::uint64_t>(next_, recent_.size()); k < next_; ++k) {
