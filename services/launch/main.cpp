@@ -3,6 +3,7 @@
 #include "upwash/params/numbers.hpp"
 
 #include "upwash/program/version.hpp"
+#include "upwash/service/names.hpp"
 
 #include <CLI/CLI.hpp>
 
@@ -34,6 +35,10 @@ int main(int argc, char** argv) {
   app.add_option("--late", late, "NAME=SECONDS: start that process late, e.g. uav/follower1=1.5 (tests)");
   app.add_option("--fault", faults,
                  "uav/ID=FAULT: pass --fault FAULT to that aircraft (tests: garbage, crash-at=TICK)");
+  app.add_option("--run-id", o.run_id,
+                 "the run's identity, given to every process (default: 12 random hex digits); two runs with "
+                 "the same id on one domain would mix")
+      ->check(upwash::service::run_id_reason);
   app.add_option("--kill", kills,
                  "NAME@TICK: SIGKILL that process once the clock reports TICK done (tests; the recovery "
                  "policy then restarts it)");

@@ -185,7 +185,10 @@ assert len(shards)==2 and set().union(*shards.values())=={'0','1'} and all(len(s
     "$lab" sim --scenario "$tmp/single.yaml" --out "$tmp/lab-b" --no-plot > /dev/null
     check "two runs: first is its in-process run" /usr/bin/python3 "$src/tests/integration/compare_runs.py" "$tmp/lab-a" "$tmp/a"
     check "two runs: second is its in-process run" /usr/bin/python3 "$src/tests/integration/compare_runs.py" "$tmp/lab-b" "$tmp/b"
-    check "two runs: nothing of the other was seen" bash -c "! grep -hq 'dropped' '$tmp'/a/logs/*.log '$tmp'/b/logs/*.log"
+    # Had the runs mixed, paper-single's processes would see follower2 (not in their scenario), and
+    # both would see AircraftInfo and ticks that disagree. (Repeats of a run's own samples while it
+    # waits are dropped as "tick from the past", so that kind says nothing here.)
+    check "two runs: nothing of the other was seen" bash -c "! grep -hE 'id not in the scenario|disagrees with the scenario|tick too far ahead|reply to a request never sent' '$tmp'/a/logs/*.log '$tmp'/b/logs/*.log"
     ;;
   formation-*)
     # A shipped formation, every aircraft its own process, two wake shards; 4 s keeps the 16-aircraft

@@ -9,6 +9,7 @@
 #include "upwash/dds/participant.hpp"
 #include "upwash/program/version.hpp"
 #include "upwash/service/journal.hpp"
+#include "upwash/service/names.hpp"
 #include "upwash/service/shutdown.hpp"
 
 namespace upwash::service {
@@ -28,11 +29,7 @@ ServiceCli::ServiceCli(std::string program, const std::string& description)
   app_.add_option("--run-id", run_id_,
                   "the run's identity, the same for every process of the run (upwash-launch draws one): runs "
                   "that share a DDS domain then never see each other's samples")
-      ->check([](const std::string& id) {
-        const bool ok = !id.empty() && id.size() <= 32 &&
-                        std::all_of(id.begin(), id.end(), [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '-'; });
-        return ok ? std::string() : std::string("1 to 32 letters, digits or '-'");
-      });
+      ->check(run_id_reason);
   app_.add_flag("--resume", resume_,
                 "resume from the journal in --state-dir (a restart after a crash) instead of starting afresh");
   app_.footer(

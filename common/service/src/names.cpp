@@ -1,6 +1,7 @@
 #include "upwash/service/names.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <utility>
 
 namespace upwash::service {
@@ -79,6 +80,12 @@ int AircraftIndex::find(std::string_view id) const noexcept {
 int AircraftIndex::find_follower(std::string_view id) const noexcept {
   const int member = find(id);
   return member >= static_cast<int>(leaders_) ? member - static_cast<int>(leaders_) : -1;
+}
+
+std::string run_id_reason(const std::string& id) {
+  const bool ok = !id.empty() && id.size() <= 32 &&
+                  std::all_of(id.begin(), id.end(), [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '-'; });
+  return ok ? std::string() : std::string("1 to 32 letters, digits or '-'");
 }
 
 }  // namespace upwash::service

@@ -48,6 +48,10 @@ inline int shard_of(std::size_t follower_index, int shards) {
 /// Never more shards than followers (an idle shard only costs), never fewer than one.
 int auto_shards(std::size_t followers, unsigned cores) noexcept;
 
+/// Why `id` cannot be a run id ("" when it can): 1 to 32 letters, digits or '-' (it goes into
+/// partition names: dds::run_partition).
+std::string run_id_reason(const std::string& id);
+
 /// The programs a run is made of.
 enum class Program { recorder, wake, esc, uav, clock };
 
