@@ -296,7 +296,11 @@ class FollowerNode {
     if (!rt.announce_ready()) return rt.exit_code();
     republish();
     rt.repeat_while_waiting([this] { republish(); });
-    if (next_ == 0) publish_status(0);
+    if (next_ == 0) {  // normal, flying to its start offset
+      flown_.command_y_m = latest_command_m_.x();
+      flown_.command_z_m = latest_command_m_.y();
+      publish_status(0);
+    }
     rt.run([this] { return step(); }, [this] { return deadline(); });
     if (late_ticks_ > 0)
       std::fprintf(stderr, "%s: %llu ticks without a drag reply in time or skipped to catch up (no sample)\n",
