@@ -11,8 +11,9 @@ import csv, json, math, sys
 
 run, hold_limit_s, stand_off_limit_s = sys.argv[1], float(sys.argv[2]), float(sys.argv[3])
 summary = json.load(open(f"{run}/summary.json"))
-scenario_dt = 0.001
-span = 9.144
+# The run's tick (its resolved scenario.yaml) and length unit b (the first leader's span, aircraft.csv).
+scenario_dt = float(next(l.split(":")[1] for l in open(f"{run}/scenario.yaml") if l.startswith("dt_s:")))
+span = float(next(r for r in csv.DictReader(open(f"{run}/aircraft.csv")) if r["role"] == "leader")["span_m"])
 ok = True
 
 def fail(msg):

@@ -134,7 +134,6 @@ assert len(shards)==2 and set().union(*shards.values())=={'0','1'} and all(len(s
       check "kill $names at $tick: same poses" same_as_lab "$out"
       check "kill $names at $tick: same summary" same_summary_as_lab "$out"
       for n in $names; do check "kill $n at $tick: restart recorded" restarted "$out" "$n" Killed; done
-      grep -h "is back after" "$out/logs/clock.log" || true  # the pause (README, reliability)
     done
     ;;
   freeze)
