@@ -3,7 +3,7 @@
 
 UPWASH_PACKAGES=(cmake g++ ninja-build libeigen3-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
   libboost-dev libgtest-dev libbenchmark-dev python3 python3-matplotlib python3-numpy
-  libfastrtps-dev fastddsgen cyclonedds-dev cyclonedds-tools default-jre-headless iproute2 util-linux
+  libfastrtps-dev fastddsgen cyclonedds-dev cyclonedds-tools default-jre-headless iproute2 util-linux nftables
   dpkg-dev file)  # dpkg-dev, file: cpack -G DEB (dpkg-shlibdeps)
 
 # upwash_install_packages: apt-get install whatever of UPWASH_PACKAGES is not installed yet.

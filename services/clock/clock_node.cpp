@@ -143,6 +143,15 @@ class ClockNode {
     control_.write({dds::run_command::start, ticks_total_ - 1});
     phase_ = Phase::running;
     wall_start_ = now;
+    if (wall_ && rt_.context().resume) {
+      // A restarted wall clock goes on from the furthest tick anyone has done (the ticks its
+      // predecessor released), paced from now: simulated time stood still while it was away.
+      // (A lockstep clock needs nothing: it releases from the barrier, service::expected_participants.)
+      next_tick_ = std::min(ticks_total_, *std::max_element(done_.begin(), done_.end()));
+      wall_start_ = now - (tick_time(next_tick_) - wall_start_);
+      std::fprintf(stderr, "%s: resuming the wall clock at tick %llu\n", rt_.who().c_str(),
+                   static_cast<unsigned long long>(next_tick_));
+    }
     next_control_repeat_ = now + service::kRunControlRepeat;
     std::fill(heard_at_.begin(), heard_at_.end(), now);
     progress_at_ = now;

@@ -1,4 +1,5 @@
 #include "launcher.hpp"
+#include "deployment.hpp"
 #include "profile.hpp"
 
 #include "upwash/dds/participant.hpp"
@@ -15,11 +16,15 @@
 #include <cstring>
 #include <fcntl.h>
 #include <fstream>
+#include <map>
+#include <optional>
 #include <poll.h>
 #include <random>
+#include <set>
 #include <sys/file.h>
 #include <sched.h>
 #include <stdexcept>
+#include <string>
 #include <sys/wait.h>
 #include <thread>
 #include <unistd.h>
@@ -403,7 +408,12 @@ std::string supervise(std::vector<ChildProcess>& children, const LaunchOptions& 
     clock.read(100, t0);
     if (!clock.done()) test_signals.send_due(children, clock.done_ticks(), seconds_since(t0));
     bool all_done = false;
-    failure = check_children(children, sc.recovery, clock.done_ticks(), clock.done(), seconds_since(t0), all_done);
+    // The run is over once the clock has published the stop; on a host without the clock, once
+    // one of its processes has exited 0 (a process does so only at the stop).
+    const bool run_over = clock.done() || std::any_of(children.begin(), children.end(), [](const ChildProcess& c) {
+                            return c.finished && c.exit_code == 0;
+                          });
+    failure = check_children(children, sc.recovery, clock.done_ticks(), run_over, seconds_since(t0), all_done);
     if (!failure.empty() || all_done) break;
     if (g_stop_signal) {
       failure = std::string("interrupted by ") + strsignal(g_stop_signal);
@@ -446,10 +456,39 @@ std::string folder_not_whole(const std::filesystem::path& dir, const config::Sce
   return "";
 }
 
+/// One child's row of summary.json: its exit, restarts and deaths.
+nlohmann::json process_row(const ChildProcess& c) {
+  nlohmann::json deaths = nlohmann::json::array();
+  for (const Death& d : c.deaths) {
+    nlohmann::json death{{"tick", d.tick}, {"at_s", d.at_s}, {"exit_code", d.exit_code}};
+    if (d.exit_code >= 128) death["signal"] = strsignal(d.exit_code - 128);
+    deaths.push_back(death);
+  }
+  return {{"name", c.name}, {"pid", c.pid}, {"exit_code", c.exit_code}, {"restarts", c.restarts}, {"deaths", deaths}};
+}
+
+/// A host without the recorder: its share's report, host-NAME.json in the run folder (the
+/// recorder's host lists every process in summary.json; this adds the exits only this host knows).
+int report_host(const std::vector<ChildProcess>& children, const LaunchOptions& o, Clock::time_point t0) {
+  nlohmann::json report{{"host", o.host}, {"run_id", o.run_id}, {"domain", o.domain_id}, {"wall_s", seconds_since(t0)}};
+  report["processes"] = nlohmann::json::array();
+  for (const ChildProcess& c : children) report["processes"].push_back(process_row(c));
+  const std::filesystem::path path = o.out_dir / ("host-" + o.host + ".json");
+  std::ofstream(path) << report.dump(2) << "\n";
+  std::fprintf(stderr, "[launch] host %s done in %.1f s, its %zu processes exited 0 (%s)\n", o.host.c_str(),
+               seconds_since(t0), children.size(), path.c_str());
+  return 0;
+}
+
 /// Adds the launch's own facts (vendor, domain, wall time, every process's exit) to the
-/// recorder's summary.json and prints its table; returns the exit code.
+/// recorder's summary.json and prints its table; returns the exit code. Across hosts, the
+/// processes of the other hosts are listed as their participants announced themselves, with
+/// their host (their exits are in their host's host-NAME.json).
 int collect(const std::vector<ChildProcess>& children, const LaunchOptions& o, const config::Scenario& sc,
-            Clock::time_point t0) {
+            const std::optional<Deployment>& deployment, Clock::time_point t0) {
+  const bool recorder_here = std::any_of(children.begin(), children.end(),
+                                         [](const ChildProcess& c) { return c.program == service::Program::recorder; });
+  if (!recorder_here) return report_host(children, o, t0);
   const std::filesystem::path summary_path = o.out_dir / "summary.json";
   std::ifstream in(summary_path);
   if (!in) {
@@ -462,26 +501,44 @@ int collect(const std::vector<ChildProcess>& children, const LaunchOptions& o, c
     std::fprintf(stderr, "upwash-launch: the run folder %s is not whole: %s\n", o.out_dir.c_str(), why.c_str());
     return 1;
   }
-  summary["vendor"] = std::string(dds::vendor_name());
+  // Each process's build as the recorder saw its participant announce it (a mixed run has more
+  // than one vendor); the launcher adds what only it knows: exits, restarts, deaths.
+  std::map<std::string, nlohmann::json> announced;
+  for (const nlohmann::json& p : summary.value("processes", nlohmann::json::array()))
+    if (p.contains("vendor")) announced[p.at("name").get<std::string>()] = p;
+  std::set<std::string> vendors;
+  for (const auto& [name, p] : announced) vendors.insert(p.at("vendor").get<std::string>());
+  summary["vendor"] = vendors.size() == 1 ? *vendors.begin() : vendors.empty() ? "unknown" : "mixed";
   summary["domain"] = o.domain_id;
   summary["run_id"] = o.run_id;
   summary["wall_s"] = seconds_since(t0);
+  const auto host_of = [&](const std::string& name) -> std::string {
+    if (!deployment) return "";
+    for (const Host& h : deployment->hosts)
+      if (std::find(h.processes.begin(), h.processes.end(), name) != h.processes.end()) return h.name;
+    return "";
+  };
+  const auto with_build = [&](nlohmann::json row) {
+    const std::string name = row.at("name").get<std::string>();
+    if (const auto it = announced.find(name); it != announced.end())
+      for (const char* key : {"vendor", "vendor_version", "git_revision"}) row[key] = it->second.at(key);
+    if (deployment) row["host"] = host_of(name);
+    return row;
+  };
   summary["processes"] = nlohmann::json::array();
-  for (const ChildProcess& c : children) {
-    nlohmann::json deaths = nlohmann::json::array();
-    for (const Death& d : c.deaths) {
-      nlohmann::json death{{"tick", d.tick}, {"at_s", d.at_s}, {"exit_code", d.exit_code}};
-      if (d.exit_code >= 128) death["signal"] = strsignal(d.exit_code - 128);
-      deaths.push_back(death);
+  for (const ChildProcess& c : children) summary["processes"].push_back(with_build(process_row(c)));
+  if (deployment)
+    for (const Host& h : deployment->hosts) {
+      if (h.name == o.host) continue;
+      for (const std::string& name : h.processes) {
+        const auto it = announced.find(name);
+        summary["processes"].push_back(
+            with_build({{"name", name}, {"pid", it != announced.end() ? it->second.at("pid") : nlohmann::json()}}));
+      }
     }
-    summary["processes"].push_back({{"name", c.name},
-                                    {"pid", c.pid},
-                                    {"exit_code", c.exit_code},
-                                    {"restarts", c.restarts},
-                                    {"deaths", deaths}});
-  }
   std::ofstream(summary_path) << summary.dump(2) << "\n";
-  std::fprintf(stderr, "[launch] done in %.1f s, every process exited 0\n", seconds_since(t0));
+  std::fprintf(stderr, "[launch] done in %.1f s, every process%s exited 0\n", seconds_since(t0),
+               deployment ? " of this host" : "");
   print_summary_table(summary);
   return 0;
 }
@@ -519,12 +576,36 @@ std::vector<ChildProcess> plan_processes(const config::Scenario& sc, const Launc
 
 int run_launch(const LaunchOptions& given) {
   const config::Scenario sc = config::load_scenario(given.scenario_path);  // refuse a bad file before starting anything
-  const LaunchOptions o = resolve_options(given);
-  select_dds_profile(o.profile, program::data_dir());
+  std::optional<Deployment> deployment;
+  LaunchOptions with_deployment = given;
+  if (!given.deployment.empty()) {
+    deployment = load_deployment(given.deployment, sc);
+    find_host(*deployment, given.host);  // refuse an unknown host before creating anything
+    with_deployment.domain_id = deployment->domain_id;
+    with_deployment.run_id = deployment->run_id;
+    with_deployment.shards = deployment->shards;
+  }
+  const LaunchOptions o = resolve_options(with_deployment);
   std::vector<ChildProcess> children = plan_processes(sc, o);
+  if (deployment) {
+    const Host& self = find_host(*deployment, o.host);
+    HostNetwork network{self.address, {}};
+    for (const Host& h : deployment->hosts) network.peers.push_back(h.address);
+    select_hosts_profiles(network, o.out_dir / "dds");
+    std::erase_if(children, [&](const ChildProcess& c) {
+      return std::find(self.processes.begin(), self.processes.end(), c.name) == self.processes.end();
+    });
+    const bool clock_here = std::any_of(children.begin(), children.end(),
+                                        [](const ChildProcess& c) { return c.program == service::Program::clock; });
+    if (!clock_here && (!o.kill_at.empty() || !o.freeze_at.empty()))
+      throw std::invalid_argument("--kill and --freeze act at the clock's progress: give them to the clock's host");
+  } else {
+    select_dds_profile(o.profile, program::data_dir());
+  }
   check_plan(children, o);
-  std::fprintf(stderr, "[launch] %s: %zu processes (%d wake shards) on DDS domain %d (%s), run %s, run folder %s\n",
-               sc.name.c_str(), children.size(), shard_count(sc, o), o.domain_id,
+  std::fprintf(stderr, "[launch] %s: %zu processes (%d wake shards)%s on DDS domain %d (%s), run %s, run folder %s\n",
+               sc.name.c_str(), children.size(), shard_count(sc, o),
+               deployment ? (" on host " + o.host).c_str() : "", o.domain_id,
                std::string(dds::vendor_name()).c_str(), o.run_id.c_str(), o.out_dir.c_str());
 
   const auto t0 = Clock::now();
@@ -534,7 +615,7 @@ int run_launch(const LaunchOptions& given) {
                  (o.out_dir / "logs").c_str());
     return g_stop_signal ? 130 : 1;
   }
-  return collect(children, o, sc, t0);
+  return collect(children, o, sc, deployment, t0);
 }
 
 }  // namespace upwash::launch

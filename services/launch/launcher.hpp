@@ -34,6 +34,10 @@ struct LaunchOptions {
   std::multimap<std::string, unsigned long> kill_at;
   /// Process name -> (tick, seconds): SIGSTOP it at that tick, SIGCONT it so long after (tests).
   std::multimap<std::string, std::pair<unsigned long, double>> freeze_at;
+  /// A deployment file (deployment.hpp): the run spans hosts and this launcher starts only the
+  /// share of `host`; the domain, run id and shards come from the file. "": one host, all here.
+  std::filesystem::path deployment;
+  std::string host;
 };
 
 /// One death of a process during a run.

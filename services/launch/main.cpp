@@ -45,8 +45,19 @@ int main(int argc, char** argv) {
   app.add_option("--freeze", freezes,
                  "NAME@TICK:SECONDS: SIGSTOP that process once the clock reports TICK done, SIGCONT it SECONDS "
                  "later (tests: a hung process)");
+  std::string deployment;
+  app.add_option("--deployment", deployment,
+                 "deployment file: which host runs which process, the domain and the run id (docs/PROTOCOL.md, "
+                 "\"Several hosts\"); needs --host");
+  app.add_option("--host", o.host, "with --deployment: start only this host's share of the run");
   try {
     app.parse(argc, argv);
+    o.deployment = deployment;
+    if (deployment.empty() != o.host.empty())
+      throw CLI::ValidationError("--deployment", "--deployment and --host go together");
+    for (const char* flag : {"--domain", "--run-id", "--shards"})
+      if (!deployment.empty() && app.count(flag) > 0)
+        throw CLI::ValidationError(flag, std::string(flag) + " comes from the deployment file with --deployment");
     o.out_dir = out;
     auto split = [](const std::string& s, const char* flag) {
       const auto eq = s.find('=');

@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <string>
+#include <vector>
 
 namespace upwash::launch {
 
@@ -12,6 +13,23 @@ namespace upwash::launch {
 /// loopback-only profile `data_folder/dds/<vendor>-loopback.xml` (DDS-NOTES: default discovery
 /// multicasts on every interface); "none" unsets it (vendor defaults); anything else is the
 /// path of the user's profile. Throws program::MissingData when the shipped profile is missing.
+/// The other vendor's variable, when unset, gets its shipped loopback profile too (when the data
+/// folder has it), so that a process of the other vendor's build in a mixed run never falls back
+/// to the vendor defaults (docs/DDS-NOTES.md: Fast DDS's default transports abort next to Cyclone).
 void select_dds_profile(const std::string& profile, const std::filesystem::path& data_folder);
+
+/// The network of a deployment as one host sees it.
+struct HostNetwork {
+  std::string address;              ///< this host's IPv4 address: the only interface DDS uses
+  std::vector<std::string> peers;   ///< every host's address (this one's too): unicast discovery
+};
+
+/// Writes both vendors' profiles for one host of a deployment into `dir`
+/// (cyclonedds-hosts.xml, fastdds-hosts.xml) and sets both vendors' variables to them, so that
+/// a process of either vendor uses only `network.address`, discovers its peers by unicast to
+/// their addresses (no multicast, no discovery server: the peer-list form works for both vendors
+/// and mixed runs), and repairs a lost sample within milliseconds (docs/PROTOCOL.md, "Several
+/// hosts"). Returns the two files.
+std::vector<std::filesystem::path> select_hosts_profiles(const HostNetwork& network, const std::filesystem::path& dir);
 
 }  // namespace upwash::launch

@@ -405,8 +405,9 @@ class RecorderNode {
     hand_out();
     if (written_ >= next_sync_) {
       writer_.sync();
-      summary_so_far_.start(
-          [this, so_far = tally_, ticks = written_]() mutable { write_summary(so_far.finish(ticks)); });
+      summary_so_far_.start([this, so_far = tally_, ticks = written_, members = members()]() mutable {
+        write_summary(so_far.finish(ticks), members);
+      });
       next_sync_ = (written_ / ticks_per_sync_ + 1) * ticks_per_sync_;
     }
     if (written_ != rt_.progress().tick_done()) rt_.progress().advance(written_, service::SteadyClock::now());
@@ -497,8 +498,8 @@ class RecorderNode {
     writer_.close();
     summary_so_far_.finish();
     if (!aircraft_written_) write_aircraft();  // with the aircraft that announced themselves
-    // The launcher adds the process list (docs/PROTOCOL.md step 8).
-    write_summary(tally_.finish(ticks_total_));
+    // The launcher adds what it knows of the processes (docs/PROTOCOL.md step 8).
+    write_summary(tally_.finish(ticks_total_), members());
   }
 
   /// aircraft.csv, from every AircraftInfo held (all of them once the first tick is complete).
@@ -519,9 +520,21 @@ class RecorderNode {
     aircraft_written_ = true;
   }
 
-  /// summary.json without the process list (the launcher adds it, docs/PROTOCOL.md step 8).
-  void write_summary(const sim::RunResult& result) {
-    sim::write_summary(dir_, std::string(dds::vendor_name()), {}, sc_, result);
+  /// The run's processes as their participants announce them (docs/PROTOCOL.md, "Identity"):
+  /// this one and every member seen, with pid and build; their exits are the launcher's to add.
+  std::vector<sim::ProcessRecord> members() const {
+    const auto record = [](const std::string& name, const service::Identity& id) {
+      return sim::ProcessRecord{name, static_cast<long>(id.pid), std::nullopt, id.vendor, id.vendor_version,
+                                id.git_revision};
+    };
+    std::vector<sim::ProcessRecord> out{record(rt_.name(), rt_.identity())};
+    for (const auto& [name, id] : rt_.run_members()) out.push_back(record(name, id));
+    return out;
+  }
+
+  /// summary.json with the results so far and the processes seen.
+  void write_summary(const sim::RunResult& result, const std::vector<sim::ProcessRecord>& processes) {
+    sim::write_summary(dir_, std::string(dds::vendor_name()), processes, sc_, result);
   }
 
   const config::Scenario& sc_;

@@ -10,7 +10,7 @@ set_tests_properties(lab_cli_test PROPERTIES TIMEOUT 900)
 if(UPWASH_BUILD_DDS)
   set(domain 150)
   foreach(case same-as-in-process reverse-and-late two-shards wall-clock invalid-data process-dies kill-each kill-two
-               freeze stall two-runs fail-safe)
+               freeze stall two-runs fail-safe wall-clock-restart identity)
     math(EXPR domain "${domain} + 1")
     add_test(NAME distributed_${case}
              COMMAND ${PROJECT_SOURCE_DIR}/tests/netns-run ${CMAKE_CURRENT_SOURCE_DIR}/distributed_run_test.sh
@@ -36,6 +36,14 @@ if(UPWASH_BUILD_DDS)
              COMMAND ${PROJECT_SOURCE_DIR}/tests/netns-run ${CMAKE_CURRENT_SOURCE_DIR}/distributed_run_test.sh
                      ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR} formation-${formation} ${domain})
     set_tests_properties(distributed_formation-${formation} PROPERTIES LABELS "${labels}" TIMEOUT 600 RUN_SERIAL TRUE)
+  endforeach()
+  # One run across three test hosts (network namespaces), clean and with lossy links.
+  foreach(case lockstep lossy)
+    math(EXPR domain "${domain} + 1")
+    add_test(NAME hosts_${case}
+             COMMAND ${PROJECT_SOURCE_DIR}/tests/netns-run ${CMAKE_CURRENT_SOURCE_DIR}/hosts_run_test.sh
+                     ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR} ${case} ${domain})
+    set_tests_properties(hosts_${case} PROPERTIES LABELS "dds;integration" TIMEOUT 300 RUN_SERIAL TRUE)
   endforeach()
   # The recorder under faults, its processes started by hand.
   foreach(case full-disk kill-and-resume)

@@ -3,7 +3,7 @@
 # Runs inside tests/netns-run (a private network namespace with only lo), on its own DDS domain.
 # usage: distributed_run_test.sh BUILD_DIR SOURCE_DIR CASE DOMAIN
 #   CASE: same-as-in-process | reverse-and-late | two-shards | wall-clock | invalid-data | process-dies
-#         | kill-each | kill-two | freeze | stall | two-runs | fail-safe
+#         | kill-each | kill-two | freeze | stall | two-runs | fail-safe | wall-clock-restart | identity
 #         | formation-NAME (deploy/scenarios/NAME.yaml, e.g. formation-v5)
 set -uo pipefail
 build="$1"; src="$2"; case_name="$3"; domain="$4"
@@ -56,7 +56,9 @@ case "$case_name" in
     check "summary names vendor and processes" /usr/bin/python3 -c "
 import json; s=json.load(open('$tmp/run/summary.json'))
 assert s['vendor'] in [l.strip() for l in open('$src/common/dds/VENDORS') if not l.startswith('#')], s['vendor']
-names=[p['name'] for p in s['processes']]; assert len(names)==8 and all(p['exit_code']==0 and p['pid']>0 for p in s['processes']), s['processes']"
+names=[p['name'] for p in s['processes']]; assert len(names)==8 and all(p['exit_code']==0 and p['pid']>0 for p in s['processes']), s['processes']
+# each process's build, as its participant announced it (docs/PROTOCOL.md, Identity)
+assert all(p['vendor']==s['vendor'] and p['vendor_version'] and p['git_revision'] for p in s['processes']), s['processes']"
     for f in scenario.yaml poses.csv drag_samples.csv esc_commands.csv esc_state.csv summary.json; do
       check "run folder has $f" test -s "$tmp/run/$f"
     done
@@ -168,6 +170,36 @@ assert len(shards)==2 and set().union(*shards.values())=={'0','1'} and all(len(s
     check "fail-safe: exit 0" test "$rc" -eq 0
     check "fail-safe: hold, stand-off, rejoin; keep-out; follower2 undisturbed" \
       /usr/bin/python3 "$src/tests/integration/check_fail_safe.py" "$tmp/run" 0.25 2.5
+    ;;
+  wall-clock-restart)
+    # The wall clock killed mid-run and restarted: it resumes at the furthest tick anyone has done,
+    # so the run goes on to its end with every tick recorded once.
+    scenario 6 wall
+    launch_run "$tmp/run" --kill clock@2500; rc=$?
+    check "wall clock restart: exit 0" test "$rc" -eq 0
+    check "wall clock restart: recorded" restarted "$tmp/run" clock Killed
+    check "wall clock restart: resumed, not from tick 0" grep -q "resuming the wall clock at tick [1-9]" "$tmp/run/logs/clock.log"
+    check "wall clock restart: every tick once in poses.csv" /usr/bin/python3 -c "
+import csv, collections; rows=list(csv.DictReader(open('$tmp/run/poses.csv')))
+ticks=collections.Counter(int(r['tick']) for r in rows)
+assert sorted(ticks) == list(range(6000)), (min(ticks), max(ticks), len(ticks))"
+    ;;
+  identity)
+    # A process of the same run id started with another scenario is refused (exit 3, named by the
+    # clock) and the run goes on unchanged.
+    scenario 6 lockstep
+    sed -e "s/^dt_s: .*/dt_s: 0.002/" "$tmp/scenario.yaml" > "$tmp/other.yaml"
+    run_id=feedc0ffee01
+    launch_run "$tmp/run" --run-id "$run_id" & launcher=$!
+    for _ in $(seq 200); do [ -s "$tmp/run/poses.csv" ] && break; sleep 0.1; done
+    timeout 30 "$build/services/uav/upwash-uav" --id follower1 --scenario "$tmp/other.yaml" --domain "$domain" \
+      --run-id "$run_id" > "$tmp/stray.stdout" 2> "$tmp/stray.stderr"; stray_rc=$?
+    wait "$launcher"; rc=$?
+    check "identity: the stray process exits 3 ($stray_rc)" test "$stray_rc" -eq 3
+    check "identity: it says why" grep -q "refused by run $run_id: its clock announces scenario digest" "$tmp/stray.stderr"
+    check "identity: the clock names it" grep -q "refusing uav/follower1 (pid" "$tmp/run/logs/clock.log"
+    check "identity: the run exits 0" test "$rc" -eq 0
+    check "identity: the run is unchanged" same_as_lab "$tmp/run"
     ;;
   two-runs)
     # Two runs on one domain at once stay apart (each its own run id) and each is its in-process run.

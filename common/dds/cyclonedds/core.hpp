@@ -12,6 +12,7 @@
 #include <mutex>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include <dds/dds.h>
 
@@ -72,11 +73,15 @@ class ParticipantCore {
   /// The topic entity, created on first use.
   dds_entity_t topic(Topic topic);
 
+  /// The other participants alive on the domain (read from the DCPSParticipant built-in topic).
+  std::vector<PeerParticipant> peers() const;
+
   const ParticipantOptions options;
   [[nodiscard]] dds_entity_t participant() const noexcept { return participant_.get(); }
 
  private:
   Entity participant_;
+  Entity peer_reader_;  ///< the DCPSParticipant built-in topic, read (never taken) by peers()
   std::mutex mutex_;
   std::array<dds_entity_t, kTopicCount> topics_{};
 };

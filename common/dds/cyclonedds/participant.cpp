@@ -1,5 +1,7 @@
 // Cyclone DDS backend: Participant, and the domain it lives in.
+#include <algorithm>
 #include <cstdlib>
+#include <iterator>
 #include <map>
 #include <mutex>
 #include <string>
@@ -10,8 +12,6 @@
 
 namespace upwash::dds::detail {
 namespace {
-
-constexpr const char* kProfileVariable = "CYCLONEDDS_URI";
 
 // Our defaults, applied before the user's configuration (which overrides
 // them): unicast discovery (a loopback-only profile, no multicast) reaches
@@ -47,7 +47,7 @@ void acquire_domain(std::int32_t domain_id) {
   DomainUse& use = domains()[domain_id];
   if (use.participants++ > 0) return;
   std::string config = kDefaultConfig;
-  const char* user = std::getenv(kProfileVariable);
+  const char* user = std::getenv(std::string(vendor_profile_variable()).c_str());
   if (user != nullptr && *user != '\0') config.append(",").append(user);
   const dds_entity_t domain = dds_create_domain(static_cast<dds_domainid_t>(domain_id), config.c_str());
   if (domain < 0 && domain != DDS_RETCODE_PRECONDITION_NOT_MET) {  // PRECONDITION_NOT_MET: exists already
@@ -55,7 +55,7 @@ void acquire_domain(std::int32_t domain_id) {
     throw Error("Cyclone DDS refused to create domain " + std::to_string(domain_id) + ": " + reason(domain) +
                 " (a configuration that does not load, or no free participant index: see"
                 " Discovery/MaxAutoParticipantIndex)" +
-                (user != nullptr && *user != '\0' ? std::string("; configuration ") + kProfileVariable + "=" + user
+                (user != nullptr && *user != '\0' ? std::string("; configuration ") + std::string(vendor_profile_variable()) + "=" + user
                                                   : std::string()));
   }
   use.handle = domain > 0 ? domain : 0;
@@ -74,6 +74,7 @@ dds_entity_t create_participant(const ParticipantOptions& options) {
   acquire_domain(options.domain_id);
   dds_qos_t* qos = dds_create_qos();
   dds_qset_entity_name(qos, options.name.c_str());
+  if (!options.user_data.empty()) dds_qset_userdata(qos, options.user_data.data(), options.user_data.size());
   const dds_entity_t participant = dds_create_participant(static_cast<dds_domainid_t>(options.domain_id), qos, nullptr);
   dds_delete_qos(qos);
   if (participant < 0) {
@@ -100,9 +101,42 @@ const dds_topic_descriptor_t& topic_descriptor(Topic topic) {
 }
 
 ParticipantCore::ParticipantCore(const ParticipantOptions& options_in)
-    : options(options_in), participant_(create_participant(options_in)) {}
+    : options(options_in), participant_(create_participant(options_in)) {
+  const dds_entity_t reader = dds_create_reader(participant(), DDS_BUILTIN_TOPIC_DCPSPARTICIPANT, nullptr, nullptr);
+  if (reader < 0) throw Error("Cyclone DDS refused a reader of the DCPSParticipant built-in topic: " + reason(reader));
+  peer_reader_ = Entity(reader);
+}
+
+std::vector<PeerParticipant> ParticipantCore::peers() const {
+  constexpr std::size_t kMax = 512;  // far more participants than a domain of ours holds
+  std::vector<void*> samples(kMax, nullptr);
+  std::vector<dds_sample_info_t> infos(kMax);
+  dds_guid_t self{};
+  dds_get_guid(participant(), &self);
+  const dds_return_t n = dds_read(peer_reader_.get(), samples.data(), infos.data(), kMax, kMax);
+  if (n < 0) throw Error("reading the DCPSParticipant built-in topic: " + reason(n));
+  std::vector<PeerParticipant> out;
+  for (dds_return_t i = 0; i < n; ++i) {
+    const auto* p = static_cast<const dds_builtintopic_participant_t*>(samples[static_cast<std::size_t>(i)]);
+    const dds_sample_info_t& info = infos[static_cast<std::size_t>(i)];
+    if (!info.valid_data || info.instance_state != DDS_IST_ALIVE) continue;
+    if (std::equal(std::begin(p->key.v), std::end(p->key.v), std::begin(self.v))) continue;
+    PeerParticipant peer;
+    char* name = nullptr;
+    if (dds_qget_entity_name(p->qos, &name) && name != nullptr) peer.name = name;
+    dds_free(name);
+    void* data = nullptr;
+    std::size_t size = 0;
+    if (dds_qget_userdata(p->qos, &data, &size) && data != nullptr) peer.user_data.assign(static_cast<char*>(data), size);
+    dds_free(data);
+    out.push_back(std::move(peer));
+  }
+  if (n > 0) dds_return_loan(peer_reader_.get(), samples.data(), n);
+  return out;
+}
 
 ParticipantCore::~ParticipantCore() {
+  peer_reader_.reset();
   participant_.reset();  // deletes the topics too
   release_domain(options.domain_id);
 }
@@ -124,9 +158,5 @@ dds_entity_t ParticipantCore::topic(Topic which) {
 namespace upwash::dds {
 
 std::string_view vendor_name() noexcept { return "cyclonedds"; }
-
-std::string_view vendor_profile_variable() noexcept { return detail::kProfileVariable; }
-
-std::string vendor_profile_value(std::string_view path) { return "file://" + std::string(path); }
 
 }  // namespace upwash::dds

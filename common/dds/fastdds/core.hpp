@@ -6,6 +6,7 @@
 #include <atomic>
 #include <chrono>
 #include <functional>
+#include <map>
 #include <memory>
 #include <mutex>
 #include <vector>
@@ -13,6 +14,7 @@
 #include <fastdds/dds/core/condition/GuardCondition.hpp>
 #include <fastdds/dds/core/condition/WaitSet.hpp>
 #include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/domain/DomainParticipantListener.hpp>
 #include <fastdds/dds/publisher/DataWriter.hpp>
 #include <fastdds/dds/publisher/Publisher.hpp>
 #include <fastdds/dds/subscriber/DataReader.hpp>
@@ -30,6 +32,7 @@
 namespace upwash::dds::detail {
 
 namespace fdds = eprosima::fastdds::dds;
+namespace fastrtps = eprosima::fastrtps;
 using ReturnCode_t = eprosima::fastrtps::types::ReturnCode_t;
 
 /// Fast DDS Duration_t of a std::chrono duration; zero maps to infinite when
@@ -53,8 +56,25 @@ class ParticipantCore {
 
   /// The topic entity, created (and its type registered) on first use.
   fdds::Topic* topic(Topic topic);
+  /// The other participants alive on the domain (kept from discovery callbacks).
+  std::vector<PeerParticipant> peers() const;
 
   const ParticipantOptions options;
+
+ private:
+  /// Keeps what discovery says of the other participants (Fast DDS tells through a listener).
+  class PeerListener : public fdds::DomainParticipantListener {
+   public:
+    void on_participant_discovery(fdds::DomainParticipant*, fastrtps::rtps::ParticipantDiscoveryInfo&& info) override;
+    std::vector<PeerParticipant> peers() const;
+
+   private:
+    mutable std::mutex mutex_;
+    std::map<fastrtps::rtps::GUID_t, PeerParticipant> peers_;
+  };
+  PeerListener listener_;  // before `participant`: it must outlive it
+
+ public:
   fdds::DomainParticipant* const participant;
 
  private:

@@ -3,7 +3,8 @@
 // Each backend's glue.cpp includes its core.hpp and wire.hpp, then this file.
 //
 // A backend provides, in namespace upwash::dds::detail:
-//   ParticipantCore(const ParticipantOptions&), member `options`;
+//   ParticipantCore(const ParticipantOptions&), member `options`, peers() (the other
+//     participants alive on the domain, with the user data they announce);
 //   WriterCore(shared_ptr<ParticipantCore>, Topic, const EndpointOptions&) with
 //     write(const void*), dispose(const void*), status(),
 //     wait_for_acknowledgments(ns), member `topic`;
@@ -45,6 +46,8 @@ std::int32_t Participant::domain_id() const noexcept { return core_->options.dom
 const std::string& Participant::name() const noexcept { return core_->options.name; }
 
 const QosOptions& Participant::qos_options() const noexcept { return core_->options.qos; }
+
+std::vector<PeerParticipant> Participant::peers() const { return core_->peers(); }
 
 // ---- WriterBase, Writer<Msg> ------------------------------------------------
 

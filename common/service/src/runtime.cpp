@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "upwash/params/numbers.hpp"
+#include "upwash/service/names.hpp"
 #include "upwash/service/shutdown.hpp"
 
 namespace upwash::service {
@@ -30,7 +31,9 @@ ServiceRuntime::ServiceRuntime(const ServiceContext& context, std::string name)
     : context_(context),
       name_(std::move(name)),
       who_(context.program + " " + name_),
-      participant_(dds::ParticipantOptions{context.domain, name_, qos_options(context.scenario), context.run_id}),
+      identity_(own_identity(context.run_id, context.scenario)),
+      participant_(dds::ParticipantOptions{context.domain, name_, qos_options(context.scenario), context.run_id,
+                                           encode(identity_)}),
       waitset_(participant_),
       // Wall clock: the clock waits for nobody until the end, so Progress need not be per tick.
       progress_(participant_, name_, context.scenario.clock == config::ClockMode::Wall),
@@ -71,15 +74,21 @@ bool ServiceRuntime::announce_ready() {
       state_ = RunState::interrupted;
       return false;
     }
+    const auto now = SteadyClock::now();
+    check_identities(now);
+    if (state_ == RunState::failed) return false;
     const std::string missing = missing_matches();
     if (missing.empty()) break;
-    const auto now = SteadyClock::now();
     if (now >= next_note) {
       std::fprintf(stderr, "%s: waiting for peers: %s\n", who_.c_str(), missing.c_str());
       next_note = now + kWaitingNoteEvery;
     }
     Shutdown::sleep_for(kReadyPoll);
   }
+  // Matched means discovered: whoever this process must meet has announced its identity by now.
+  next_identity_check_ = {};
+  check_identities(SteadyClock::now());
+  if (state_ == RunState::failed) return false;
   progress_.publish(progress_.tick_done());  // 0, or where a resumed process is
   next_housekeeping_ = SteadyClock::now() + kHousekeepingPeriod;
   return true;
@@ -141,6 +150,7 @@ void ServiceRuntime::housekeeping(SteadyClock::time_point now) {
       if (state_ == RunState::running) state_ = RunState::stopped;
     }
   }
+  check_identities(now);
   if (!started_ || state_ != RunState::running) return;
   if (repeat_) {
     if (progress_.tick_done() != repeat_seen_done_) {
@@ -172,6 +182,34 @@ void ServiceRuntime::housekeeping(SteadyClock::time_point now) {
     clock_missing_ = false;
     std::fprintf(stderr, "%s: the clock is back\n", who_.c_str());
   }
+}
+
+void ServiceRuntime::check_identities(SteadyClock::time_point now) {
+  if (now < next_identity_check_) return;
+  next_identity_check_ = now + kIdentityCheck;
+  const bool i_am_clock = name_ == kClockName;
+  std::string clock_conflict;  // why a clock of this run cannot run with this process
+  bool clock_agrees = false;
+  for (const dds::PeerParticipant& peer : participant_.peers()) {
+    const std::optional<Identity> theirs = parse_identity(peer.user_data);
+    if (!theirs || theirs->run_id != identity_.run_id) continue;  // not ours, or another run
+    const std::string why = conflict(identity_, *theirs);
+    if (why.empty()) {
+      members_[peer.name] = *theirs;
+      if (peer.name == kClockName) clock_agrees = true;
+    } else if (i_am_clock) {
+      if (refused_.emplace(peer.name, theirs->pid).second)
+        std::fprintf(stderr, "%s: refusing %s (pid %lld, %s %s, git %s): %s; it is not part of this run\n",
+                     who_.c_str(), peer.name.c_str(), static_cast<long long>(theirs->pid), theirs->vendor.c_str(),
+                     theirs->vendor_version.c_str(), theirs->git_revision.c_str(), why.c_str());
+    } else if (peer.name == kClockName) {
+      clock_conflict = why;
+    }
+  }
+  if (!clock_conflict.empty() && !clock_agrees)
+    fail("refused by run " + (identity_.run_id.empty() ? std::string("(no run id)") : identity_.run_id) +
+             ": its clock announces " + clock_conflict + "; this process does not join it",
+         kExitFatal);
 }
 
 void ServiceRuntime::peer_lost(const std::string& what) {

@@ -241,8 +241,16 @@ void write_summary(const std::filesystem::path& dir, const std::string& vendor,
   j["ticks"] = result.ticks;
   j["dt_s"] = sc.dt_s;
   j["processes"] = nlohmann::json::array();
-  for (const ProcessRecord& p : processes)
-    j["processes"].push_back({{"name", p.name}, {"pid", p.pid}, {"exit_code", p.exit_code}});
+  for (const ProcessRecord& p : processes) {
+    nlohmann::json row{{"name", p.name}, {"pid", p.pid}};
+    if (p.exit_code) row["exit_code"] = *p.exit_code;
+    if (!p.vendor.empty()) {
+      row["vendor"] = p.vendor;
+      row["vendor_version"] = p.vendor_version;
+      row["git_revision"] = p.git_revision;
+    }
+    j["processes"].push_back(row);
+  }
   const double b = sc.span_m();
   j["followers"] = nlohmann::json::object();
   for (const FollowerResult& f : result.followers) {

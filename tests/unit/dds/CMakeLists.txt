@@ -27,6 +27,7 @@ add_executable(upwash_dds_tests
   test_durability.cpp
   test_formation.cpp
   test_instances.cpp
+  test_participant.cpp
   test_partition.cpp
   test_profile.cpp
   test_qos.cpp
@@ -74,6 +75,7 @@ upwash_add_dds_test(dds.instances  "Instances.*")
 upwash_add_dds_test(dds.durability "Durability.*")
 upwash_add_dds_test(dds.status     "Status.*")
 upwash_add_dds_test(dds.partition  "Partition.*")
+upwash_add_dds_test(dds.participant "Participant.*")
 upwash_add_dds_test(dds.reader     "Reader.*")
 upwash_add_dds_test(dds.waitset    "WaitSet.*:DataCallback.*")
 upwash_add_dds_test(dds.formation  "Formation.*")

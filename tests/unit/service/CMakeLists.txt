@@ -6,7 +6,7 @@
 get_filename_component(_upwash_root ${CMAKE_CURRENT_SOURCE_DIR}/../../.. ABSOLUTE)
 
 upwash_add_test(upwash_service_tests
-  SOURCES test_cli.cpp test_invalid_data.cpp test_names.cpp test_wire_adapter.cpp
+  SOURCES test_cli.cpp test_identity.cpp test_invalid_data.cpp test_names.cpp test_wire_adapter.cpp
   LIBS upwash::service)
 
 add_executable(upwash_service_dds_tests test_processes.cpp test_progress.cpp test_runtime.cpp)

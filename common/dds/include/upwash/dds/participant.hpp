@@ -1,10 +1,12 @@
 // A DDS domain participant: the process's membership of one DDS domain.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <memory>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "upwash/dds/qos.hpp"
 
@@ -26,6 +28,19 @@ struct ParticipantOptions {
   /// inside the run's (run_partition()), so that two runs on one domain never see each other's
   /// samples; processes of one run must all be given the same id.
   std::string run_id{};
+  /// Announced to every other participant in discovery (their peers() shows it): the services put
+  /// their identity here (service::Identity). At most kMaxUserData bytes.
+  std::string user_data{};
+};
+
+/// Most bytes of ParticipantOptions::user_data (both vendors carry far more; this keeps the
+/// discovery packet small).
+inline constexpr std::size_t kMaxUserData = 512;
+
+/// Another participant of the domain, as its discovery announced it.
+struct PeerParticipant {
+  std::string name;       ///< its ParticipantOptions::name
+  std::string user_data;  ///< its ParticipantOptions::user_data
 };
 
 /// The partition an endpoint of run `run_id` uses for `partition` ("" = the default one):
@@ -60,6 +75,10 @@ class Participant {
   /// The deployment-wide QoS choices endpoints of this participant use.
   [[nodiscard]] const QosOptions& qos_options() const noexcept;
 
+  /// The other participants of the domain that are alive now, as discovery knows them (this one
+  /// excluded; a participant of another run is listed too: runs share the domain, not data).
+  [[nodiscard]] std::vector<PeerParticipant> peers() const;
+
   /// The backend's participant (for Writer, Reader and WaitSet only).
   [[nodiscard]] const std::shared_ptr<detail::ParticipantCore>& core() const noexcept { return core_; }
 
@@ -69,6 +88,20 @@ class Participant {
 
 /// The vendor this library was built against: "fastdds" or "cyclonedds".
 std::string_view vendor_name() noexcept;
+
+/// How a user's XML profile is named to one vendor: the environment variable and its value for a
+/// file (known for both vendors, whichever this library was built against, so that a launcher can
+/// configure the processes of a mixed-vendor run).
+struct VendorProfile {
+  std::string_view vendor;    ///< "fastdds" or "cyclonedds"
+  std::string_view variable;  ///< "FASTRTPS_DEFAULT_PROFILES_FILE" or "CYCLONEDDS_URI"
+  std::string_view prefix;    ///< before the file's path: "" or "file://" (Cyclone wants a URI)
+  /// The value naming the XML file at `path`.
+  [[nodiscard]] std::string value(std::string_view path) const { return std::string(prefix) + std::string(path); }
+};
+
+/// Both vendors' profile naming.
+const std::vector<VendorProfile>& vendor_profiles();
 
 /// The environment variable naming the user's vendor profile:
 /// "FASTRTPS_DEFAULT_PROFILES_FILE" or "CYCLONEDDS_URI".

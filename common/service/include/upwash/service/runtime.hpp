@@ -6,7 +6,9 @@
 #include <chrono>
 #include <cstdint>
 #include <functional>
+#include <map>
 #include <mutex>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -15,6 +17,7 @@
 #include "upwash/dds/waitset.hpp"
 #include "upwash/dds/writer.hpp"
 #include "upwash/service/cli.hpp"
+#include "upwash/service/identity.hpp"
 #include "upwash/service/invalid_data.hpp"
 #include "upwash/service/progress.hpp"
 
@@ -42,6 +45,9 @@ inline constexpr std::chrono::milliseconds kPeerSilence{1000};
 inline constexpr std::chrono::milliseconds kRunControlRepeat{250};
 /// A node whose Progress has not moved for this long repeats its recent outputs (repeat_while_waiting).
 inline constexpr std::chrono::milliseconds kRepeatWhileWaiting{200};
+/// How often a process looks at the identities its peers announce (Identity; start-up and
+/// housekeeping only).
+inline constexpr std::chrono::milliseconds kIdentityCheck{500};
 
 /// DDS QoS choices of a run; every process of the run derives the same from the scenario.
 dds::QosOptions qos_options(const config::Scenario& scenario);
@@ -80,6 +86,11 @@ class ServiceRuntime {
   [[nodiscard]] InvalidData& invalid() noexcept { return invalid_; }
   /// This participant's Progress.
   [[nodiscard]] ProgressReporter& progress() noexcept { return progress_; }
+  /// What this process announces of itself in its participant's user data.
+  [[nodiscard]] const Identity& identity() const noexcept { return identity_; }
+  /// Every participant of this run seen so far, by name (the latest identity each announced,
+  /// whether it is still there or not; refused ones excluded). Updated every kIdentityCheck.
+  [[nodiscard]] const std::map<std::string, Identity>& run_members() const noexcept { return members_; }
 
   /// While the run goes on and this participant's tick_done has not moved for kRepeatWhileWaiting,
   /// `repeat` is called (on run()'s thread, under the step lock), and again every
@@ -131,6 +142,10 @@ class ServiceRuntime {
     int count = 0;
   };
   void housekeeping(SteadyClock::time_point now);
+  /// Looks at the peers' identities (docs/PROTOCOL.md, "Identity"): records this run's members;
+  /// the clock logs each peer it refuses; any other process fails (kExitFatal) when its run's
+  /// clock runs another scenario or protocol and no clock agrees with it.
+  void check_identities(SteadyClock::time_point now);
   std::string missing_matches() const;
   /// Runs the step now, or makes the thread running it run it again; never blocks.
   void request_step();
@@ -141,6 +156,7 @@ class ServiceRuntime {
   ServiceContext context_;
   std::string name_;
   std::string who_;
+  Identity identity_;
   dds::Participant participant_;
   dds::WaitSet waitset_;
   ProgressReporter progress_;
@@ -161,9 +177,12 @@ class ServiceRuntime {
   bool peer_loss_noted_ = false;
   bool clock_missing_ = false;
   int failure_code_ = kExitFailure;
+  SteadyClock::time_point next_identity_check_{};
+  std::map<std::string, Identity> members_;
+  std::set<std::pair<std::string, std::int64_t>> refused_;  ///< (name, pid) the clock has refused
   std::function<void()> repeat_;
   std::uint64_t repeat_seen_done_ = 0;        ///< tick_done when last looked
-  SteadyClock::time_point repeat_due_{};      ///< when to repeat if it has not moved  ///< lockstep: the clock has been silent for kPeerSilence
+  SteadyClock::time_point repeat_due_{};      ///< when to repeat if it has not moved
 };
 
 }  // namespace upwash::service

@@ -16,6 +16,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -26,7 +27,10 @@ namespace upwash::sim {
 struct ProcessRecord {
   std::string name;
   long pid = 0;
-  int exit_code = 0;
+  std::optional<int> exit_code;  ///< none: not known to the writer (the recorder; the launcher knows)
+  std::string vendor{};          ///< its DDS vendor and version, "" for none
+  std::string vendor_version{};
+  std::string git_revision{};  ///< the commit it was built from
 };
 
 /// Which run writes the folder: a distributed run also keeps the drag replies.

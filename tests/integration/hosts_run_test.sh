@@ -1,0 +1,69 @@
+#!/usr/bin/env bash
+# One run across three test hosts (tests/integration/hosts.sh: network namespaces joined by a
+# bridge, addresses 10.231.0.0/24), each host's upwash-launch starting its share of
+# deploy/deployments/three-hosts.yaml. Runs inside tests/netns-run.
+# usage: hosts_run_test.sh BUILD_DIR SOURCE_DIR CASE DOMAIN
+#   CASE: lockstep (4 s of the paper scenario) | lossy (2 s, 10 % of the UDP datagrams into every
+#         host dropped) ; both must equal the in-process run byte for byte.
+set -uo pipefail
+build="$1"; src="$2"; case_name="$3"; domain="$4"
+source "$src/tests/integration/hosts.sh"
+lab="$build/services/lab/upwash-lab"
+launch="$build/services/launch/upwash-launch"
+tmp="$(mktemp -d)"
+passed=0; failed=0
+check() {  # check NAME COMMAND...: passes when COMMAND succeeds
+  local name="$1"; shift
+  if "$@"; then passed=$((passed + 1)); else failed=$((failed + 1)); echo "FAIL: $name"; fi
+}
+
+case "$case_name" in
+  lockstep) duration=4; loss=0 ;;
+  lossy) duration=2; loss=10 ;;
+  *) echo "hosts_run_test.sh: unknown case $case_name" >&2; exit 2 ;;
+esac
+sed -e "s/^duration_s: .*/duration_s: $duration/" -e "s/^clock: .*/clock: lockstep/" \
+  "$src/deploy/scenarios/paper-3uav.yaml" > "$tmp/scenario.yaml"
+run_id="$(od -An -N6 -tx1 /dev/urandom | tr -d ' \n')"
+sed -e "s/^domain: .*/domain: $domain/" -e "s/^run_id: .*/run_id: $run_id/" \
+  "$src/deploy/deployments/three-hosts.yaml" > "$tmp/deployment.yaml"
+
+hosts_up a=10.231.0.1 b=10.231.0.2 c=10.231.0.3
+trap 'hosts_down; rm -rf "$tmp"' EXIT
+[ "$loss" -gt 0 ] && hosts_loss "$loss"
+
+declare -A pid
+for h in a b c; do
+  on_host_bg "$h" "$launch" --scenario "$tmp/scenario.yaml" --deployment "$tmp/deployment.yaml" --host "$h" \
+    --out "$tmp/$h" > "$tmp/$h.stdout" 2> "$tmp/$h.stderr"
+  pid[$h]=$!
+done
+for h in a b c; do
+  wait "${pid[$h]}"; rc=$?
+  check "host $h: upwash-launch exits 0 ($rc)" test "$rc" -eq 0
+  [ "$rc" -eq 0 ] || tail -5 "$tmp/$h.stderr"
+done
+
+"$lab" sim --scenario "$tmp/scenario.yaml" --out "$tmp/lab" --no-plot > /dev/null
+check "across hosts: the run folder equals the in-process run" \
+  /usr/bin/python3 "$src/tests/integration/compare_runs.py" "$tmp/lab" "$tmp/a"
+check "across hosts: summary.json lists all 9 processes with their hosts" /usr/bin/python3 -c "
+import json; s=json.load(open('$tmp/a/summary.json')); p={x['name']: x for x in s['processes']}
+assert len(p)==9 and s['run_id']=='$run_id', s['processes']
+assert p['uav/follower1']['host']=='b' and p['wake/1']['host']=='c' and p['clock']['host']=='a', p
+assert all(x.get('vendor') and x.get('pid') for x in p.values()), p"
+for h in b c; do
+  check "host $h reports its share" /usr/bin/python3 -c "
+import json; r=json.load(open('$tmp/$h/host-$h.json')); assert r['host']=='$h' and len(r['processes'])==3, r
+assert all(p['exit_code']==0 for p in r['processes']), r"
+done
+grep -h "ticks in" "$tmp/a/logs/clock.log" | tail -1
+if [ "$loss" -gt 0 ]; then
+  for h in a b c; do
+    n=$(hosts_dropped "$h")
+    echo "host $h dropped $n datagrams"
+    check "host $h's link lost datagrams" test "${n:-0}" -gt 0
+  done
+fi
+echo "$passed passed, $failed failed"
+[ "$failed" -eq 0 ]
