@@ -6,7 +6,8 @@ set(UPWASH_INSTALL_BINDIR bin)
 set(UPWASH_INSTALL_DATADIR share/upwash)
 set(UPWASH_DATA_FROM_PROGRAM_DIR ../share/upwash)  # UPWASH_INSTALL_DATADIR seen from UPWASH_INSTALL_BINDIR
 # What share/upwash holds: NAME=SOURCE_FOLDER (relative to the source tree).
-set(UPWASH_DATA_FOLDERS scenarios=deploy/scenarios dds=deploy/dds plots=services/lab/plots)
+set(UPWASH_DATA_FOLDERS scenarios=deploy/scenarios dds=deploy/dds deployments=deploy/deployments
+    systemd=deploy/systemd plots=services/lab/plots)
 
 # upwash_install_program(TARGET): installs a program into PREFIX/bin.
 function(upwash_install_program target)
@@ -24,7 +25,7 @@ foreach(_entry ${UPWASH_DATA_FOLDERS})
   list(GET _entry 0 _name)
   list(GET _entry 1 _source)
   install(DIRECTORY ${PROJECT_SOURCE_DIR}/${_source}/ DESTINATION ${UPWASH_INSTALL_DATADIR}/${_name}
-          PATTERN "__pycache__" EXCLUDE)
+          USE_SOURCE_PERMISSIONS PATTERN "__pycache__" EXCLUDE)  # systemd/upwash-start stays executable
   if(NOT EXISTS ${_upwash_build_data}/${_name})
     file(CREATE_LINK ${PROJECT_SOURCE_DIR}/${_source} ${_upwash_build_data}/${_name} SYMBOLIC)
   endif()

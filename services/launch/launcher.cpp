@@ -15,6 +15,7 @@
 #include <cstdio>
 #include <cstring>
 #include <fcntl.h>
+#include <fnmatch.h>
 #include <fstream>
 #include <map>
 #include <optional>
@@ -203,6 +204,17 @@ class ClockOutput {
   bool done_ = false;
 };
 
+/// Where `program` is in `dir`: an installation's bin/ (or any folder) holding it, or a build
+/// folder, whose programs are in services/<folder>/ (service::executable_name).
+std::filesystem::path program_folder(const std::filesystem::path& dir, service::Program program) {
+  const std::string exe(service::executable_name(program));
+  if (std::filesystem::exists(dir / exe)) return dir;
+  if (std::filesystem::exists(dir / "services"))
+    for (const auto& entry : std::filesystem::directory_iterator(dir / "services"))
+      if (std::filesystem::exists(entry.path() / exe)) return entry.path();
+  return dir;  // check_plan names the missing program
+}
+
 /// A run id: 12 random hex digits (one run in 2^48 would share another's by chance).
 std::string random_run_id() {
   std::random_device random;
@@ -262,6 +274,10 @@ void check_plan(const std::vector<ChildProcess>& children, const LaunchOptions& 
     if (it == children.end() || it->program != service::Program::uav)
       throw std::invalid_argument("--fault " + name + ": faults are for uav/ID only, ID an aircraft of this run");
   }
+  for (const auto& [glob, dir] : o.bin_dir_of)
+    if (std::none_of(children.begin(), children.end(),
+                     [&](const ChildProcess& c) { return fnmatch(glob.c_str(), c.name.c_str(), 0) == 0; }))
+      throw std::invalid_argument("--bin-dir-of " + glob + ": matches no process of this run");
   for (const ChildProcess& c : children)
     if (access(c.argv[0].c_str(), X_OK) != 0)
       throw std::runtime_error(c.argv[0] +
@@ -556,10 +572,16 @@ int shard_count(const config::Scenario& sc, const LaunchOptions& o) {
 }
 
 std::vector<ChildProcess> plan_processes(const config::Scenario& sc, const LaunchOptions& o) {
-  const std::filesystem::path bin = o.bin_dir.empty() ? program::program_dir() : o.bin_dir;
+  const std::filesystem::path own_bin = o.bin_dir.empty() ? program::program_dir() : o.bin_dir;
   std::vector<ChildProcess> plan;
   for (service::ProcessSpec& p : service::process_table(sc, shard_count(sc, o))) {
     ChildProcess c;
+    std::filesystem::path bin = own_bin;
+    for (const auto& [glob, dir] : o.bin_dir_of)
+      if (fnmatch(glob.c_str(), p.name.c_str(), 0) == 0) {
+        bin = program_folder(dir, p.program);
+        break;
+      }
     c.argv = {(bin / service::executable_name(p.program)).string(), "--scenario", o.scenario_path, "--domain",
               std::to_string(o.domain_id), "--state-dir", (o.out_dir / "state").string(), "--run-id", o.run_id};
     c.argv.insert(c.argv.end(), p.arguments.begin(), p.arguments.end());

@@ -24,6 +24,9 @@ struct LaunchOptions {
   std::string run_id;             ///< "": drawn at random; every process of the run gets it
   int shards = kAutoShards;       ///< wake-field service instances; kAutoShards: service::auto_shards
   std::filesystem::path bin_dir;  ///< folder holding the upwash-* programs; "": this program's
+  /// (glob over process names, build or install folder): the processes matching the glob, e.g.
+  /// "esc/*", run the programs of that folder instead (the first match wins): a mixed-vendor run.
+  std::vector<std::pair<std::string, std::filesystem::path>> bin_dir_of;
   std::string profile;            ///< vendor XML profile; "" = the shipped loopback one; "none" = vendor defaults
   double timeout_s = 0.0;         ///< 0: derived from the scenario
   bool reverse_order = false;     ///< start the clock first and the recorder last (tests)

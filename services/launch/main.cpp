@@ -45,6 +45,11 @@ int main(int argc, char** argv) {
   app.add_option("--freeze", freezes,
                  "NAME@TICK:SECONDS: SIGSTOP that process once the clock reports TICK done, SIGCONT it SECONDS "
                  "later (tests: a hung process)");
+  std::vector<std::string> bin_dirs_of;
+  app.add_option("--bin-dir-of", bin_dirs_of,
+                 "GLOB=DIR: processes whose name matches GLOB (e.g. 'esc/*', 'uav/*') run the programs of DIR (a "
+                 "build folder of the other DDS vendor, or an installation's bin/): a mixed-vendor run; the first "
+                 "match wins");
   std::string deployment;
   app.add_option("--deployment", deployment,
                  "deployment file: which host runs which process, the domain and the run id (docs/PROTOCOL.md, "
@@ -71,6 +76,10 @@ int main(int argc, char** argv) {
       } catch (const std::exception&) {
         throw CLI::ValidationError("--late", "'" + value + "' is not a number of seconds");
       }
+    }
+    for (const std::string& b : bin_dirs_of) {
+      auto [glob, dir] = split(b, "--bin-dir-of");
+      o.bin_dir_of.emplace_back(glob, dir);
     }
     for (const std::string& f : faults) {
       auto [name, value] = split(f, "--fault");

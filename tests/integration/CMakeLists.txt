@@ -10,7 +10,7 @@ set_tests_properties(lab_cli_test PROPERTIES TIMEOUT 900)
 if(UPWASH_BUILD_DDS)
   set(domain 150)
   foreach(case same-as-in-process reverse-and-late two-shards wall-clock invalid-data process-dies kill-each kill-two
-               freeze stall two-runs fail-safe wall-clock-restart identity)
+               freeze stall two-runs fail-safe wall-clock-restart identity mixed-vendors)
     math(EXPR domain "${domain} + 1")
     add_test(NAME distributed_${case}
              COMMAND ${PROJECT_SOURCE_DIR}/tests/netns-run ${CMAKE_CURRENT_SOURCE_DIR}/distributed_run_test.sh
@@ -22,7 +22,8 @@ if(UPWASH_BUILD_DDS)
     if(case STREQUAL "fail-safe")
       set(labels "integration")
     endif()
-    set_tests_properties(distributed_${case} PROPERTIES LABELS "${labels}" TIMEOUT 400 RUN_SERIAL TRUE)
+    set_tests_properties(distributed_${case} PROPERTIES LABELS "${labels}" TIMEOUT 400 RUN_SERIAL TRUE
+                                                        SKIP_RETURN_CODE 77)
   endforeach()
   # The shipped formations; the 16-aircraft one is `slow` and not `dds`, so tests/run runs it for the
   # first (default) vendor only.
@@ -45,6 +46,9 @@ if(UPWASH_BUILD_DDS)
                      ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR} ${case} ${domain})
     set_tests_properties(hosts_${case} PROPERTIES LABELS "dds;integration" TIMEOUT 300 RUN_SERIAL TRUE)
   endforeach()
+  # The systemd units' start script and flags (deploy/systemd).
+  add_test(NAME systemd_start COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/systemd_start_test.sh ${PROJECT_BINARY_DIR}
+                                      ${PROJECT_SOURCE_DIR})
   # The recorder under faults, its processes started by hand.
   foreach(case full-disk kill-and-resume)
     math(EXPR domain "${domain} + 1")

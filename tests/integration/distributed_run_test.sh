@@ -4,6 +4,7 @@
 # usage: distributed_run_test.sh BUILD_DIR SOURCE_DIR CASE DOMAIN
 #   CASE: same-as-in-process | reverse-and-late | two-shards | wall-clock | invalid-data | process-dies
 #         | kill-each | kill-two | freeze | stall | two-runs | fail-safe | wall-clock-restart | identity
+#         | mixed-vendors
 #         | formation-NAME (deploy/scenarios/NAME.yaml, e.g. formation-v5)
 set -uo pipefail
 build="$1"; src="$2"; case_name="$3"; domain="$4"
@@ -200,6 +201,31 @@ assert sorted(ticks) == list(range(6000)), (min(ticks), max(ticks), len(ticks))"
     check "identity: the clock names it" grep -q "refusing uav/follower1 (pid" "$tmp/run/logs/clock.log"
     check "identity: the run exits 0" test "$rc" -eq 0
     check "identity: the run is unchanged" same_as_lab "$tmp/run"
+    ;;
+  mixed-vendors)
+    # The aircraft on the other vendor's build and everything else on this one's, then the reverse:
+    # each identical to the in-process run. The other build is build/test-OTHER of the source tree
+    # (tests/run builds every vendor before it tests); without it the case is skipped (77).
+    own=$("$launch" --version | awk '/^DDS vendor:/ {print $3}')
+    other=$(grep -v '^#' "$src/common/dds/VENDORS" | grep -vx "$own" | head -1)
+    other_build="$src/build/test-$other"
+    if [ ! -x "$other_build/services/uav/upwash-uav" ]; then
+      echo "SKIPPED: no $other build in $other_build (tests/run builds it before testing)"; exit 77
+    fi
+    scenario 4 lockstep
+    launch_run "$tmp/aircraft" --bin-dir-of "uav/*=$other_build"; rc=$?
+    check "aircraft on $other, the rest on $own: exit 0" test "$rc" -eq 0
+    check "aircraft on $other: same as in-process" same_as_lab "$tmp/aircraft"
+    launch_run "$tmp/rest" --bin-dir-of "esc/*=$other_build" --bin-dir-of "wake/*=$other_build" \
+      --bin-dir-of "clock=$other_build" --bin-dir-of "recorder=$other_build"; rc=$?
+    check "aircraft on $own, the rest on $other: exit 0" test "$rc" -eq 0
+    check "the rest on $other: same as in-process" same_as_lab "$tmp/rest"
+    check "summary.json names each process's vendor" /usr/bin/python3 -c "
+import json
+for run, uav in (('aircraft', '$other'), ('rest', '$own')):
+  s=json.load(open('$tmp/'+run+'/summary.json')); assert s['vendor']=='mixed', s['vendor']
+  for p in s['processes']: assert p['vendor']==(uav if p['name'].startswith('uav/') else ({'$own','$other'}-{uav}).pop()), (run, p)"
+    for run in aircraft rest; do grep -h "ticks in" "$tmp/$run/logs/clock.log" | sed "s/^/$run: /"; done
     ;;
   two-runs)
     # Two runs on one domain at once stay apart (each its own run id) and each is its in-process run.
