@@ -73,7 +73,6 @@ void ParticipantCore::PeerListener::on_participant_discovery(fdds::DomainPartici
     }
     case Status::REMOVED_PARTICIPANT:
     case Status::DROPPED_PARTICIPANT:
-    case Status::IGNORED_PARTICIPANT:
       peers_.erase(info.info.m_guid);
       break;
   }
