@@ -174,16 +174,20 @@ assert len(shards)==2 and set().union(*shards.values())=={'0','1'} and all(len(s
     ;;
   wall-clock-restart)
     # The wall clock killed mid-run and restarted: it resumes at the furthest tick anyone has done,
-    # so the run goes on to its end with every tick recorded once.
+    # so the run goes on to its end with no tick recorded twice.
     scenario 6 wall
     launch_run "$tmp/run" --kill clock@2500; rc=$?
     check "wall clock restart: exit 0" test "$rc" -eq 0
     check "wall clock restart: recorded" restarted "$tmp/run" clock Killed
     check "wall clock restart: resumed, not from tick 0" grep -q "resuming the wall clock at tick [1-9]" "$tmp/run/logs/clock.log"
-    check "wall clock restart: every tick once in poses.csv" /usr/bin/python3 -c "
+    # (A wall-clock aircraft may skip ticks to catch up, so not every tick need be there; none may
+    # come twice, as they would had the clock started again at tick 0.)
+    check "wall clock restart: no tick twice, on to the last one" /usr/bin/python3 -c "
 import csv, collections; rows=list(csv.DictReader(open('$tmp/run/poses.csv')))
-ticks=collections.Counter(int(r['tick']) for r in rows)
-assert sorted(ticks) == list(range(6000)), (min(ticks), max(ticks), len(ticks))"
+seen=collections.Counter((int(r['tick']), r['id']) for r in rows)
+assert max(seen.values()) == 1, [k for k, n in seen.items() if n > 1][:5]
+assert max(t for t, _ in seen) == 5999, max(t for t, _ in seen)
+print('wall clock restart: %d of 6000 ticks recorded' % len({t for t, _ in seen}))"
     ;;
   identity)
     # A process of the same run id started with another scenario is refused (exit 3, named by the

@@ -59,8 +59,10 @@ void apply(const TopicQos& qos, fdds::DataWriterQos& writer_qos) {
   // Not a DDS policy but Fast DDS protocol timing: a reader acknowledges (and
   // asks for a lost sample again) only when the writer sends a heartbeat,
   // every 3 s by default. That made wait_for_acknowledgments() take 3 s and
-  // would leave a lost sample 3 s behind; 100 ms is Cyclone's default.
-  writer_qos.reliable_writer_qos().times.heartbeatPeriod = to_duration(kHeartbeatPeriod, false);
+  // would leave a lost sample 3 s behind; 100 ms is Cyclone's default. A profile may ask for a
+  // shorter one (upwash-launch's host profiles for lossy links: services/launch/profile.cpp).
+  auto& times = writer_qos.reliable_writer_qos().times;
+  if (const auto ours = to_duration(kHeartbeatPeriod, false); ours < times.heartbeatPeriod) times.heartbeatPeriod = ours;
   writer_qos.reliable_writer_qos().times.nackSupressionDuration = to_duration(kNackSuppression, false);
 }
 

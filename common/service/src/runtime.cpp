@@ -206,10 +206,14 @@ void ServiceRuntime::check_identities(SteadyClock::time_point now) {
       clock_conflict = why;
     }
   }
-  if (!clock_conflict.empty() && !clock_agrees)
+  if (!clock_conflict.empty() && !clock_agrees) {
+    // Stay discoverable a little longer, so that the run's clock, which looks every
+    // kIdentityCheck, sees this participant and names it in its log before it is gone.
+    Shutdown::sleep_for(2 * kIdentityCheck);
     fail("refused by run " + (identity_.run_id.empty() ? std::string("(no run id)") : identity_.run_id) +
              ": its clock announces " + clock_conflict + "; this process does not join it",
          kExitFatal);
+  }
 }
 
 void ServiceRuntime::peer_lost(const std::string& what) {
