@@ -20,12 +20,13 @@ void add_merge_command(CLI::App& app, int& exit_code);
 void add_figures_command(CLI::App& app, int& exit_code);
 void add_formation_command(CLI::App& app, int& exit_code);
 void add_params_command(CLI::App& app, int& exit_code);
+void add_robustness_command(CLI::App& app, int& exit_code);
 
 /// Renders a figure with the matplotlib script `script` (in the lab's plots folder) and `args`.
 /// Returns false (after one line on stderr) if Python or matplotlib is missing: data files stay.
 bool run_plot(const std::string& script, const std::vector<std::string>& args);
 
-/// Progress on a terminal: "label  37 %" redrawn in place on stderr; silent when not a TTY.
+/// Progress on a terminal: "label [###.......]  37 %" redrawn in place on stderr; silent when not a TTY.
 class Progress {
  public:
   explicit Progress(std::string label);

@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
   upwash::lab::add_figures_command(app, exit_code);
   upwash::lab::add_formation_command(app, exit_code);
   upwash::lab::add_params_command(app, exit_code);
+  upwash::lab::add_robustness_command(app, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -2,6 +2,7 @@
 
 #include "upwash/program/paths.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
@@ -42,12 +43,15 @@ void Progress::update(double fraction) {
   const int pct = static_cast<int>(fraction * 100.0);
   if (!tty_ || pct == last_pct_) return;
   last_pct_ = pct;
-  std::fprintf(stderr, "\r%s %3d %%", label_.c_str(), pct);
+  constexpr int kWidth = 30;
+  const int filled = std::clamp(pct * kWidth / 100, 0, kWidth);
+  std::fprintf(stderr, "\r%s [%s%s] %3d %%", label_.c_str(), std::string(static_cast<std::size_t>(filled), '#').c_str(),
+               std::string(static_cast<std::size_t>(kWidth - filled), '.').c_str(), pct);
   std::fflush(stderr);
 }
 
 Progress::~Progress() {
-  if (tty_ && last_pct_ >= 0) std::fprintf(stderr, "\r%*s\r", static_cast<int>(label_.size()) + 8, "");
+  if (tty_ && last_pct_ >= 0) std::fprintf(stderr, "\r%*s\r", static_cast<int>(label_.size()) + 40, "");
 }
 
 }  // namespace upwash::lab

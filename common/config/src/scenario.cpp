@@ -147,12 +147,18 @@ const params::Table<LeaderSpec>& leader_table() {
   static const params::Table<LeaderSpec> table({
       R::text("id", &LeaderSpec::id, "the leader's id", id_reason),
       R::section("aircraft", &LeaderSpec::aircraft, aero::aircraft_table(), "the leader's aircraft"),
-      R::word("path", &LeaderSpec::path, kPathWords, "straight and level, or a lateral meander"),
+      R::word("path", &LeaderSpec::path, kPathWords, "straight and level, a lateral meander, or a constant-rate turn"),
       R::number("altitude_m", &LeaderSpec::altitude_m, "m", Bound::Any, "flight altitude"),
       R::length("lateral", &LeaderSpec::lateral_m, "world y of its path (formations abreast)"),
       R::length("along", &LeaderSpec::along_m, "world x at t = 0 (a formation ahead of another)"),
       R::length("meander_amplitude", &LeaderSpec::meander_amplitude_m, "lateral amplitude of the meander"),
       R::number("meander_period_s", &LeaderSpec::meander_period_s, "s", Bound::Positive, "period of the meander"),
+      R::number("turn_rate_dps", &LeaderSpec::turn_rate_dps, "deg/s", Bound::Any,
+                "path turn: constant yaw rate of the level turn (> 0 left); the wake trails straight along the "
+                "current velocity, so it swings rigidly with the heading"),
+      R::number("turn_start_s", &LeaderSpec::turn_start_s, "s", Bound::NonNegative, "path turn: when it begins"),
+      R::number("turn_duration_s", &LeaderSpec::turn_duration_s, "s", Bound::NonNegative,
+                "path turn: how long it lasts, then straight on the new heading"),
   });
   return table;
 }
@@ -169,7 +175,12 @@ const params::Table<FollowerSpec>& follower_table() {
       R::word("autopilot", &FollowerSpec::autopilot, kAutopilotWords, "how the aircraft follows its commands"),
       R::section("second_order", &FollowerSpec::second_order, second_order_table(), "the second-order autopilot"),
       R::number("noise_std", &FollowerSpec::noise_std, "-", Bound::NonNegative,
-                "standard deviation of the Delta C_D measurement noise"),
+                "standard deviation of the Delta C_D measurement noise per sample"),
+      R::number("noise_fraction", &FollowerSpec::noise_fraction, "-", Bound::NonNegative,
+                "the noise's standard deviation per sample (at dt_s) as a fraction of the follower's own induced "
+                "drag C_L^2/(pi e0 AR), 0.01 = 1 %; instead of noise_std"),
+      R::number("bias_drift_per_s", &FollowerSpec::bias_drift_per_s, "1/s", Bound::Any,
+                "slow drift of the measurement's bias: fraction of the own induced drag per second, from 0 at t = 0"),
       R::number("reference_tau_s", &FollowerSpec::reference_tau_s, "s", Bound::NonNegative,
                 "time constant of the low-pass of the followed aircraft's pose it flies relative to (0: none); "
                 "1 lets a follower of a follower converge"),
@@ -187,6 +198,8 @@ FollowerSpec read_follower(Section s, const Scenario& sc, const std::string& def
   follower_table().read(f, s, spans);
   if (!has_start) s.fail("start", "required: [x, y, z] in the followed aircraft's body frame, e.g. [-3b, 2.4b, 0.6b]");
   if (!(f.start_m.x() < 0.0)) s.fail("start", "x must be behind the aircraft it follows (< 0)");
+  if (f.noise_fraction > 0.0 && f.noise_std > 0.0)
+    s.fail("noise_fraction", "give either noise_std (absolute) or noise_fraction (of the own induced drag)");
   if (const std::optional<params::Value> word = s.take("controller")) {
     try {
       f.controller.choose(word->shape == params::Value::Shape::Scalar ? word->scalar : "");
@@ -439,6 +452,11 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& source)
   recovery.finish();
 
   read_leaders(sc, top);
+  // reach_boxes (the load-time separation check) assumes every leader keeps its heading; a turn
+  // swings each leader's followers about it, towards a neighbouring formation.
+  for (std::size_t m = 0; m < sc.leaders.size() && sc.leaders.size() > 1; ++m)
+    if (sc.leaders[m].path == PathKind::Turn)
+      top.fail("leaders[" + std::to_string(m) + "].path", "a turn is allowed with one leader only");
   const YAML::Node followers = top.get("followers");
   if (!followers || !followers.IsSequence() || followers.size() == 0)
     top.fail("followers", "required: a list of at least one follower");

@@ -1,6 +1,7 @@
 // The ESC's parameter tables and the controller registry.
 #include "upwash/esc/controllers.hpp"
 
+#include <array>
 #include <climits>
 #include <stdexcept>
 
@@ -9,6 +10,9 @@ namespace {
 
 using params::Bound;
 using params::Entries;
+
+/// Words of an on/off switch.
+constexpr std::array<params::Word<bool>, 2> kSwitchWords{{{"false", false}, {"true", true}}};
 
 /// R needs one entry for every row or one per difference n = 1..N.
 template <class P>
@@ -91,6 +95,33 @@ const params::Table<PerturbationParams>& perturbation_table() {
   return table;
 }
 
+const params::Table<QuadraticSeekerParams>& quadratic_seeker_table() {
+  using R = params::Rows<QuadraticSeekerParams>;
+  using P = QuadraticSeekerParams;
+  static const params::Table<P> table({
+      R::number(
+          "block_s", [](auto& p) -> auto& { return p.fit.block_s; }, "s", Bound::Positive,
+          "samples averaged into one block of the fit (estimation rate 1/block_s)"),
+      R::number(
+          "window_s", [](auto& p) -> auto& { return p.fit.window_s; }, "s", Bound::Positive,
+          "the fit uses the blocks of the last window_s"),
+      R::word(
+          "drift_term", [](auto& p) -> auto& { return p.fit.drift_term; }, kSwitchWords,
+          "fit a cost term linear in time (a drifting sensor bias; costs the gradient information of steady motion)"),
+      R::number("refit_s", &P::refit_s, "s", Bound::Positive, "a step is planned every refit_s"),
+      R::section("dither", &P::dither, dither_table(), "the dither far from the optimum (two frequencies)"),
+      R::length("near_amplitude", &P::near_amplitude_m, "dither amplitude once a significant bowl's minimum is near"),
+      R::length("near_radius", &P::near_radius_m, "near: the fitted minimum within this of the centre"),
+      R::number("amplitude_tau_s", &P::amplitude_tau_s, "s", Bound::Positive,
+                "time constant of the dither amplitude's changes"),
+      R::length("step_max", &P::step_max_m, "trust radius ceiling: the longest step per refit"),
+      R::length("step_min", &P::step_min_m, "trust radius floor"),
+      R::number("significance", &P::significance, "-", Bound::Positive,
+                "standard deviations a fitted bowl or gradient must clear to be used"),
+  });
+  return table;
+}
+
 const params::Table<EnvelopeLimits>& envelope_table() {
   using R = params::Rows<EnvelopeLimits>;
   static const params::Table<EnvelopeLimits> table({
@@ -113,6 +144,10 @@ const std::vector<ControllerType>& controller_types() {
                                             make_classic_ekf),
       register_controller<PerturbationParams>("perturbation", "perturbation ESC (paper section 5.3)",
                                               perturbation_table(), make_perturbation),
+      register_controller<QuadraticSeekerParams>("qls",
+                                                 "quadratic peak seeker: windowed least-squares bowl, trust region "
+                                                 "(this project's, after Ryan and Speyer)",
+                                                 quadratic_seeker_table(), make_quadratic_seeker),
   };
   return types;
 }

@@ -25,6 +25,11 @@ class DitheredSeeker : public ExtremumSeeker {
   /// The estimator's own counts of dropped rows and updates.
   virtual void add_estimator_counters(SeekerCounters& c) const = 0;
 
+  /// The dither's amplitude factor at the next command (1: the Dither as given).
+  virtual double dither_scale() const { return 1.0; }
+  /// The centre as it stands [m].
+  const Vec2& centre_m() const { return centre_m_; }
+
   double dt_s() const { return dt_s_; }
   const Dither& dither() const { return dither_; }
 

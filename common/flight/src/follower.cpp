@@ -1,6 +1,7 @@
 #include "upwash/flight/follower.hpp"
 
 #include <cmath>
+#include <numbers>
 #include <stdexcept>
 
 namespace upwash::flight {
@@ -30,7 +31,7 @@ AircraftState ReferenceFilter::step(const aero::AircraftPose& followed_at, const
 Follower::Follower(std::string id, const aero::AircraftParams& params, const Eigen::Vector3d& start_rel_m,
                    std::unique_ptr<Autopilot> autopilot, double noise_std, std::uint64_t noise_seed,
                    const AircraftState& followed_start, const aero::AircraftParams& followed_params,
-                   double reference_tau_s)
+                   double reference_tau_s, double bias_per_sample)
     : id_(std::move(id)),
       params_(params),
       followed_params_(followed_params),
@@ -38,7 +39,8 @@ Follower::Follower(std::string id, const aero::AircraftParams& params, const Eig
       autopilot_(std::move(autopilot)),
       reference_(reference_tau_s, followed_start),
       noise_std_(noise_std),
-      rng_(noise_seed),
+      noise_seed_(noise_seed),
+      bias_per_sample_(bias_per_sample),
       yaw_rad_(followed_start.pose.yaw_rad),
       velocity_mps_(followed_start.velocity_mps) {
   autopilot_->reset(aero::body_to_world(followed_start.pose, followed_params_.alpha_rad, start_rel_m));
@@ -46,8 +48,27 @@ Follower::Follower(std::string id, const aero::AircraftParams& params, const Eig
 }
 
 double Follower::measure(double true_delta_cd) {
-  if (noise_std_ <= 0.0) return true_delta_cd;
-  return true_delta_cd + noise_std_ * normal_(rng_);
+  const std::uint64_t n = samples_++;
+  double m = true_delta_cd + bias_per_sample_ * static_cast<double>(n);
+  if (noise_std_ > 0.0) m += noise_std_ * measurement_noise(noise_seed_, n);
+  return m;
+}
+
+namespace {
+std::uint64_t splitmix64(std::uint64_t z) {
+  z += 0x9e3779b97f4a7c15ULL;
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+  return z ^ (z >> 31);
+}
+}  // namespace
+
+double measurement_noise(std::uint64_t seed, std::uint64_t n) {
+  const std::uint64_t key = splitmix64(seed ^ splitmix64(2 * n)), key2 = splitmix64(seed ^ splitmix64(2 * n + 1));
+  // Uniform in (0, 1] and [0, 1): log never sees 0.
+  const double u1 = (static_cast<double>(key >> 11) + 1.0) * 0x1.0p-53;
+  const double u2 = static_cast<double>(key2 >> 11) * 0x1.0p-53;
+  return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * std::numbers::pi * u2);
 }
 
 void Follower::step(const Eigen::Vector2d& command_yz_m, const aero::AircraftPose& followed_at,

@@ -1,5 +1,6 @@
 #include "upwash/sim/factory.hpp"
 
+#include <numbers>
 #include <stdexcept>
 
 namespace upwash::sim {
@@ -9,6 +10,9 @@ std::unique_ptr<flight::LeaderPath> make_leader_path(const config::LeaderSpec& l
   if (leader.path == config::PathKind::Meander)
     return flight::make_meander_path(leader.aircraft.speed_mps, start_m, leader.meander_amplitude_m,
                                      leader.meander_period_s);
+  if (leader.path == config::PathKind::Turn)
+    return flight::make_turn_path(leader.aircraft.speed_mps, start_m, leader.turn_rate_dps * std::numbers::pi / 180.0,
+                                  leader.turn_start_s, leader.turn_duration_s);
   return flight::make_straight_path(leader.aircraft.speed_mps, start_m);
 }
 
@@ -46,9 +50,12 @@ std::unique_ptr<flight::Follower> make_follower(const config::Scenario& sc, std:
   std::unique_ptr<flight::Autopilot> autopilot = f.autopilot == config::AutopilotKind::SecondOrder
                                                      ? flight::make_second_order_autopilot(f.second_order)
                                                      : flight::make_ideal_autopilot();
-  return std::make_unique<flight::Follower>(f.id, f.aircraft, f.start_m, std::move(autopilot), f.noise_std,
+  // Both noise options resolve here, where upwash-uav builds its aircraft too (sim::make_follower):
+  // the distributed run flies the same noise and drift as the in-process one.
+  const double bias_per_sample = f.bias_drift_per_s * f.aircraft.own_induced_drag() * sc.dt_s;
+  return std::make_unique<flight::Follower>(f.id, f.aircraft, f.start_m, std::move(autopilot), f.effective_noise_std(),
                                             flight::stream_seed(sc.seed, f.id), start.at(ahead),
-                                            sc.member_aircraft(ahead), f.reference_tau_s);
+                                            sc.member_aircraft(ahead), f.reference_tau_s, bias_per_sample);
 }
 
 }  // namespace upwash::sim

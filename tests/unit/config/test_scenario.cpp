@@ -83,7 +83,7 @@ followers:
   - start: [-3b, 2.4b, 0.6b]
     controller: pid
 )");
-  EXPECT_EQ(e, "test.yaml: followers[0].controller: unknown value 'pid' (valid: nr, classic, perturbation)");
+  EXPECT_EQ(e, "test.yaml: followers[0].controller: unknown value 'pid' (valid: nr, classic, perturbation, qls)");
 }
 
 TEST(Scenario, RefusesBadWakeOptionNamingIt) {

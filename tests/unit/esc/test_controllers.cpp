@@ -6,7 +6,7 @@
 using namespace upwash::esc;
 
 TEST(Controllers, EveryRegisteredControllerIsMadeUnderItsWord) {
-  ASSERT_EQ(controller_types().size(), 3u);
+  ASSERT_EQ(controller_types().size(), 4u);
   ControllerSettings settings;
   EXPECT_EQ(settings.chosen(), "nr") << "the first registered is the default";
   for (const ControllerType& type : controller_types()) {
@@ -34,7 +34,7 @@ TEST(Controllers, UnknownWordListsTheRegisteredOnes) {
     settings.choose("pid");
     FAIL() << "pid accepted";
   } catch (const std::invalid_argument& e) {
-    EXPECT_STREQ(e.what(), "unknown value 'pid' (valid: nr, classic, perturbation)");
+    EXPECT_STREQ(e.what(), "unknown value 'pid' (valid: nr, classic, perturbation, qls)");
   }
   EXPECT_EQ(settings.chosen(), "nr") << "a refused word leaves the choice";
 }

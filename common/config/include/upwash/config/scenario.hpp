@@ -20,7 +20,7 @@ namespace upwash::config {
 
 enum class ClockMode { Lockstep, Wall };
 enum class AutopilotKind { Ideal, SecondOrder };
-enum class PathKind { Straight, Meander };
+enum class PathKind { Straight, Meander, Turn };
 enum class RestartPolicy { Never, OnFailure };
 
 /// Each enum's words in scenario files (the controllers' words are their registration: esc/controllers.hpp).
@@ -28,8 +28,8 @@ inline constexpr std::array<params::Word<ClockMode>, 2> kClockWords{
     {{"lockstep", ClockMode::Lockstep}, {"wall", ClockMode::Wall}}};
 inline constexpr std::array<params::Word<AutopilotKind>, 2> kAutopilotWords{
     {{"ideal", AutopilotKind::Ideal}, {"second-order", AutopilotKind::SecondOrder}}};
-inline constexpr std::array<params::Word<PathKind>, 2> kPathWords{
-    {{"straight", PathKind::Straight}, {"meander", PathKind::Meander}}};
+inline constexpr std::array<params::Word<PathKind>, 3> kPathWords{
+    {{"straight", PathKind::Straight}, {"meander", PathKind::Meander}, {"turn", PathKind::Turn}}};
 inline constexpr std::array<params::Word<RestartPolicy>, 2> kRestartWords{
     {{"never", RestartPolicy::Never}, {"on-failure", RestartPolicy::OnFailure}}};
 
@@ -57,6 +57,17 @@ struct LeaderSpec {
   double along_m = 0.0;              ///< world x at t = 0 (a formation ahead of another) [m]
   double meander_amplitude_m = 0.0;  ///< lateral amplitude of the meander [m]
   double meander_period_s = 20.0;    ///< its period [s]
+  /// `path: turn`: straight, then a level turn at this constant yaw rate (> 0: left), then straight.
+  /// The wake model has no memory of the path: each tick it trails the leader's wake straight along
+  /// its current velocity (wind axes), so in a turn the whole wake swings rigidly with the heading.
+  /// The real wake follows the curved path: at 3 deg/s and 152 m/s (radius R = 2.9 km) it lies
+  /// (3b)^2 / 2R = 0.13 m = 0.014 b towards the turn's centre from the straight legs at x = -3b
+  /// (ignoring the wake's own descent and roll-up); that error is well inside the 0.05 b the
+  /// studies ask for. A follower does feel the turn: the point it must hold rotates with the
+  /// leader, so its autopilot lags it (docs/RESULTS.md, "Robustness"). One leader only (a check).
+  double turn_rate_dps = 3.0;      ///< yaw rate of the turn [deg/s]
+  double turn_start_s = 30.0;      ///< when the turn begins [s]
+  double turn_duration_s = 30.0;   ///< how long it lasts [s] (3 deg/s for 30 s: a 90 deg turn)
 };
 
 /// One follower and its controller.
@@ -69,7 +80,18 @@ struct FollowerSpec {
   esc::EnvelopeLimits envelope;
   AutopilotKind autopilot = AutopilotKind::Ideal;
   flight::SecondOrderParams second_order;
-  double noise_std = 0.0;  ///< standard deviation of the Delta C_D measurement noise [-]
+  double noise_std = 0.0;  ///< standard deviation of the Delta C_D measurement noise, per sample [-]
+  /// The same as a fraction of the follower's own induced drag C_L^2 / (pi e0 AR), per sample at the
+  /// scenario's dt (0.01: 1 %); used when > 0 (noise_std must then be 0). effective_noise_std() resolves.
+  double noise_fraction = 0.0;
+  /// Slow bias drift of the drag measurement: the bias grows by this fraction of the own induced
+  /// drag per second from 0 at t = 0 [1/s].
+  double bias_drift_per_s = 0.0;
+  /// The measurement noise's standard deviation per sample [-]: noise_std, or noise_fraction times
+  /// the own induced drag.
+  double effective_noise_std() const {
+    return noise_fraction > 0.0 ? noise_fraction * aircraft.own_induced_drag() : noise_std;
+  }
   double reference_tau_s = 0.0;  ///< low-pass of the followed aircraft's pose it flies relative to [s]
 };
 

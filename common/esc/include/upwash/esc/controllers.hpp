@@ -22,6 +22,7 @@ const params::Table<Dither>& dither_table();
 const params::Table<NewtonRaphsonParams>& newton_raphson_table();
 const params::Table<ClassicEkfParams>& classic_ekf_table();
 const params::Table<PerturbationParams>& perturbation_table();
+const params::Table<QuadraticSeekerParams>& quadratic_seeker_table();
 /// The envelope's keys (its lengths accept spans); x_m is not a key: it is the follower's start x.
 const params::Table<EnvelopeLimits>& envelope_table();
 
@@ -47,7 +48,7 @@ struct ControllerType {
 const std::vector<ControllerType>& controller_types();
 
 /// The registered controller called `word`. Throws std::invalid_argument
-/// "unknown value 'WORD' (valid: nr, classic, perturbation)".
+/// "unknown value 'WORD' (valid: nr, classic, perturbation, qls)".
 const ControllerType& controller_type(std::string_view word);
 
 /// A ControllerType for parameters P read by `table` and flown by `make`.

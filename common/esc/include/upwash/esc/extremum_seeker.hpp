@@ -4,6 +4,7 @@
 #pragma once
 
 #include "upwash/esc/difference_kalman_filter.hpp"
+#include "upwash/esc/quadratic_fit.hpp"
 #include "upwash/esc/safety_envelope.hpp"
 #include "upwash/params/words.hpp"
 
@@ -30,7 +31,7 @@ struct Estimate {
   Vec2 centre_m = Vec2::Zero();                          ///< estimated optimum, without dither [m]
   Eigen::Vector4d state = Eigen::Vector4d::Zero();       ///< [g1, g2 per m, H11, H22 per m^2]; unused entries 0
   Eigen::Vector4d covariance = Eigen::Vector4d::Zero();  ///< diagonal of the estimator's P, same order; unused 0
-  int state_size = 0;                                    ///< 4 Newton-Raphson, 2 classic EKF, 0 perturbation
+  int state_size = 0;  ///< 4 Newton-Raphson and qls (its fitted g, H11, H22), 2 classic EKF, 0 perturbation
 };
 
 /// Dither added to the centre: y gets a sin(w_y t), z gets a cos(w_z t).
@@ -103,6 +104,28 @@ struct PerturbationParams {
   SampleGate gate;
 };
 
+/// Quadratic peak-seeking ESC (`controller: qls`, this project's, after Ryan and Speyer's NASA
+/// peak-seeking control): a windowed least-squares fit of a local quadratic to the measured cost
+/// (QuadraticFit), refitted every refit_s, and a trust-region step: to the fitted minimum where
+/// the fitted bowl is significantly convex, else a bounded step down a significant gradient, else
+/// none. Each default's reason is at the code (quadratic_fit_esc.cpp).
+struct QuadraticSeekerParams {
+  QuadraticFitConfig fit;
+  double refit_s = 1.0;  ///< a step is planned every refit_s [s]
+  /// Far from the optimum: y gets a sin(w_y t), z a cos(w_z t); two frequencies so that H11, H22
+  /// and H12 are all observable; the amplitude shrinks to near_amplitude_m near the optimum.
+  Dither dither;
+  double near_amplitude_m = 0.025 * 9.144;  ///< dither amplitude once a significant bowl's minimum is near [m]
+  double near_radius_m = 0.1 * 9.144;       ///< "near": the fitted minimum lies within this of the centre [m]
+  double amplitude_tau_s = 2.0;             ///< time constant of the dither amplitude's changes [s]
+  double step_max_m = 0.2 * 9.144;          ///< trust radius ceiling: the longest step per refit [m]
+  double step_min_m = 0.005 * 9.144;        ///< trust radius floor [m]
+  double significance = 3.0;                ///< standard deviations a bowl or a gradient must clear [-]
+  SampleGate gate;
+  /// This project's defaults (see quadratic_fit_esc.cpp for why each).
+  QuadraticSeekerParams();
+};
+
 /// One Newton-Raphson centre displacement [m]: -gamma H^-1 g with H = diag(h_diag), guarded as
 /// `guard` says; |H_ii| is never below floor_per_m2.
 Vec2 newton_raphson_step(const Vec2& g, const Vec2& h_diag_per_m2, double gamma, HessianGuard guard,
@@ -122,7 +145,7 @@ class ExtremumSeeker {
   virtual Estimate estimate() const = 0;
   /// What was skipped, dropped or clamped since construction.
   virtual SeekerCounters counters() const = 0;
-  /// "nr", "classic" or "perturbation".
+  /// "nr", "classic", "perturbation" or "qls".
   virtual std::string name() const = 0;
 };
 
@@ -134,5 +157,7 @@ std::unique_ptr<ExtremumSeeker> make_newton_raphson(const NewtonRaphsonParams& p
                                                     double dt_s);
 std::unique_ptr<ExtremumSeeker> make_classic_ekf(const ClassicEkfParams& p, const EnvelopeLimits& env, double dt_s);
 std::unique_ptr<ExtremumSeeker> make_perturbation(const PerturbationParams& p, const EnvelopeLimits& env, double dt_s);
+std::unique_ptr<ExtremumSeeker> make_quadratic_seeker(const QuadraticSeekerParams& p, const EnvelopeLimits& env,
+                                                      double dt_s);
 
 }  // namespace upwash::esc

@@ -7,7 +7,6 @@
 
 #include <cstdint>
 #include <memory>
-#include <random>
 #include <string>
 
 namespace upwash::flight {
@@ -43,11 +42,12 @@ class Follower {
   /// `start_rel_m`: start offset in the followed aircraft's body frame (x stays fixed; the ESC
   /// moves y, z); `followed_start`: that aircraft's state at tick 0; `noise_seed`: seed of this
   /// follower's own measurement-noise stream; `reference_tau_s`: time constant of the ReferenceFilter
-  /// it flies relative to (0: the followed aircraft's predicted pose).
+  /// it flies relative to (0: the followed aircraft's predicted pose); `bias_per_sample`: the
+  /// measurement's bias grows by this much with every sample (a slow drift of the drag sensor) [-].
   Follower(std::string id, const aero::AircraftParams& params, const Eigen::Vector3d& start_rel_m,
            std::unique_ptr<Autopilot> autopilot, double noise_std, std::uint64_t noise_seed,
            const AircraftState& followed_start, const aero::AircraftParams& followed_params,
-           double reference_tau_s = 0.0);
+           double reference_tau_s = 0.0, double bias_per_sample = 0.0);
 
   const std::string& id() const { return id_; }
   const aero::AircraftParams& params() const { return params_; }
@@ -56,7 +56,8 @@ class Follower {
   /// Offset from the followed aircraft in its body frame at the current tick, as this follower
   /// knows it (from the predicted pose it flew to) [m].
   const Eigen::Vector3d& relative_position() const { return relative_m_; }
-  /// The drag measurement for a true Delta C_D: adds this follower's Gaussian noise.
+  /// The drag measurement for a true Delta C_D: adds sample n's Gaussian noise of this follower
+  /// (measurement_noise(seed, n)) and the drift's bias n * bias_per_sample; n counts the calls.
   double measure(double true_delta_cd);
   /// Fly one tick of dt_s towards the commanded (y, z) offset (x held at its start), relative to
   /// the ReferenceFilter of `followed_at`, the followed aircraft's predicted pose at the new tick
@@ -73,12 +74,18 @@ class Follower {
   std::unique_ptr<Autopilot> autopilot_;
   ReferenceFilter reference_;
   double noise_std_;
-  std::mt19937_64 rng_;
-  std::normal_distribution<double> normal_{0.0, 1.0};
+  std::uint64_t noise_seed_;
+  double bias_per_sample_;
+  std::uint64_t samples_ = 0;  // measurements so far: the counter of the noise stream
   double yaw_rad_ = 0.0;
   Eigen::Vector3d velocity_mps_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d relative_m_ = Eigen::Vector3d::Zero();
 };
+
+/// Sample n of the standard normal stream `seed`: counter-based (a pure function of seed and n, the
+/// same on every platform: splitmix64 and Box-Muller, not the library's distributions), so a
+/// follower's noise at sample n never depends on how many other draws happened before it.
+double measurement_noise(std::uint64_t seed, std::uint64_t n);
 
 /// A stable 64-bit seed for a named stream (FNV-1a of the id mixed with the run seed), so every
 /// process derives the same noise stream for a follower without talking to the others.

@@ -33,6 +33,12 @@ std::unique_ptr<LeaderPath> make_straight_path(double speed_mps, const Eigen::Ve
 std::unique_ptr<LeaderPath> make_meander_path(double speed_mps, const Eigen::Vector3d& start_m, double amplitude_m,
                                               double period_s);
 
+/// Straight along world +x until `turn_start_s`, then a level turn at the constant yaw rate
+/// `rate_rps` (> 0 turns towards +y, left) for `turn_duration_s`, then straight again on the new
+/// heading. Turn radius V / rate (152 m/s at 3 deg/s: 2.9 km). `start_m` is the position at t = 0.
+std::unique_ptr<LeaderPath> make_turn_path(double speed_mps, const Eigen::Vector3d& start_m, double rate_rps,
+                                           double turn_start_s, double turn_duration_s);
+
 /// A leader's state at tick `tick` (t = tick dt_s): its pose there and the velocity of a one-tick
 /// forward difference of its path, as its Pose sample carries it.
 AircraftState path_state(const LeaderPath& path, std::uint64_t tick, double dt_s);
