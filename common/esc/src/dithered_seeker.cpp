@@ -41,7 +41,7 @@ Vec2 DitheredSeeker::step(const Sample& sample) {
     if (have_time_) t_last_s_ += dt_s_;  // keep the dither running on the controller's own clock
   }
   const double t_next_s = have_time_ ? t_last_s_ + dt_s_ : 0.0;
-  return envelope_.apply(centre_m_ + dither_scale() * dither_.at(t_next_s));
+  return envelope_.apply(centre_m_ + dither_scale().cwiseProduct(dither_.at(t_next_s)));
 }
 
 Estimate DitheredSeeker::estimate() const {

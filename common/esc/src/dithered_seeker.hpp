@@ -25,8 +25,8 @@ class DitheredSeeker : public ExtremumSeeker {
   /// The estimator's own counts of dropped rows and updates.
   virtual void add_estimator_counters(SeekerCounters& c) const = 0;
 
-  /// The dither's amplitude factor at the next command (1: the Dither as given).
-  virtual double dither_scale() const { return 1.0; }
+  /// The dither's amplitude factors in y and z at the next command (1: the Dither as given).
+  virtual Vec2 dither_scale() const { return Vec2::Ones(); }
   /// The centre as it stands [m].
   const Vec2& centre_m() const { return centre_m_; }
 

@@ -66,6 +66,25 @@ void QuadraticFit::add(double t_s, const Eigen::Vector2d& position_m, double cos
   while (!blocks_.empty() && blocks_.front().t_s < blocks_.back().t_s - config_.window_s) blocks_.pop_front();
 }
 
+Eigen::Vector2d QuadraticFit::oscillation_amplitude_m(double omega_y_rps, double omega_z_rps) const {
+  Eigen::Vector2d amplitude = Eigen::Vector2d::Zero();
+  if (blocks_.size() < 8) return amplitude;
+  const double t0 = blocks_.front().t_s, span = std::max(blocks_.back().t_s - t0, 1e-9);
+  for (int axis = 0; axis < 2; ++axis) {
+    const double w = axis == 0 ? omega_y_rps : omega_z_rps;
+    Eigen::Matrix4d A = Eigen::Matrix4d::Zero();
+    Eigen::Vector4d rhs = Eigen::Vector4d::Zero();
+    for (const Block& b : blocks_) {
+      const Eigen::Vector4d phi(1.0, (b.t_s - t0) / span, std::sin(w * b.t_s), std::cos(w * b.t_s));
+      A += phi * phi.transpose();
+      rhs += phi * b.position_m[axis];
+    }
+    const Eigen::Vector4d x = A.ldlt().solve(rhs);
+    if (x.allFinite()) amplitude[axis] = std::hypot(x[2], x[3]);
+  }
+  return amplitude;
+}
+
 std::optional<QuadraticModel> QuadraticFit::fit() const {
   const int p = config_.drift_term ? 7 : 6;
   const int n = static_cast<int>(blocks_.size());

@@ -12,15 +12,18 @@
 namespace upwash::esc {
 
 // The single place the qls defaults live, each with its reason.
-// - Dither 0.08 b at 2.0 (y) and 2.7 rad/s (z): at or just above a 2 rad/s autopilot's bandwidth
-//   (it passes 56 % and 39 % of them; a 1 rad/s autopilot 21 % and 12 %), where the paper's
-//   30 rad/s is passed at 0.5 %. Two frequencies make H11, H22 and H12 separately observable
-//   (one frequency in sin and cos leaves trace(H) unobservable, docs/RESULTS.md). 0.08 b far out
-//   because there the gradient is small (~2e-6 per m at 3 b) and the signal is gradient times
-//   amplitude; near the optimum the amplitude falls to 0.025 b (below), where the dither costs
-//   saving: 1/2 H a^2 with the bowl's curvature.
-// - Window 6 s, refit every 1 s: the window holds about two periods of each dither and its 6000
-//   samples at 1 kHz; a longer window averages more noise but mixes positions further apart along
+// - Dither 0.08 b at 1.2 (y) and 1.6 rad/s (z), at or below the autopilot's bandwidth, where the
+//   paper's 30 rad/s is passed at 0.5 % by a 2 rad/s autopilot: a 2 rad/s autopilot passes 80 %
+//   and 67 % of these, a 1 rad/s one 45 % and 31 %, and the rest is made up by commanding more
+//   (adapt_amplitude: the aircraft's measured oscillation is what is held at 0.08 b). 2.0 and
+//   2.7 rad/s were as good behind the 2 rad/s autopilot but left 7 of 8 runs behind the 1 rad/s
+//   one short of the optimum (the command needed would break the rate cap). Two frequencies make
+//   H11, H22 and H12 separately observable (one frequency in sin and cos leaves trace(H)
+//   unobservable, docs/RESULTS.md). 0.08 b far out because there the gradient is small (~2e-6
+//   per m at 3 b) and the signal is gradient times amplitude; near the optimum the amplitude
+//   falls to 0.025 b, where the dither costs saving (1/2 H a^2 with the bowl's curvature: ~2 %).
+// - Window 8 s, refit every 1 s: the window holds about 1.5 periods of the slower dither and
+//   8000 samples; a longer window averages more noise but mixes positions further apart along
 //   the path (the bowl is quadratic only within ~0.1 b of the optimum).
 // - step_max 0.2 b per refit (1.8 m/s): the trust radius' ceiling; from the start region's far
 //   corner (3 b, 0.9 b) to the optimum is 2.1 b, about 11 steps. The radius halves whenever the
@@ -33,8 +36,8 @@ namespace upwash::esc {
 //   radius at 6, so a barely significant gradient moves the centre only a little.
 QuadraticSeekerParams::QuadraticSeekerParams() {
   dither.amplitude_m = 0.08 * 9.144;
-  dither.omega_y_rps = 2.0;
-  dither.omega_z_rps = 2.7;
+  dither.omega_y_rps = 1.2;
+  dither.omega_z_rps = 1.6;
 }
 
 namespace {
@@ -42,14 +45,15 @@ namespace {
 class QuadraticSeeker final : public detail::DitheredSeeker {
  public:
   QuadraticSeeker(const QuadraticSeekerParams& p, const EnvelopeLimits& env, double dt_s)
-      : DitheredSeeker(p.dither, p.gate, env, dt_s), p_(p), fit_(p.fit, dt_s) {
+      : DitheredSeeker(p.dither, p.gate, env, dt_s), p_(p), fit_(p.fit, dt_s), rate_cap_mps_(env.max_rate_mps) {
     const auto positive = [](double v) { return v > 0.0 && std::isfinite(v); };
     if (!positive(p.refit_s) || !positive(p.step_max_m) || !positive(p.step_min_m) || p.step_min_m > p.step_max_m ||
         !positive(p.significance) || !positive(p.amplitude_tau_s) || !(p.near_amplitude_m >= 0.0) ||
-        !std::isfinite(p.near_amplitude_m) || !(p.near_radius_m >= 0.0) || !std::isfinite(p.near_radius_m))
+        !std::isfinite(p.near_amplitude_m) || !(p.near_radius_m >= 0.0) || !std::isfinite(p.near_radius_m) ||
+        !positive(p.dither.amplitude_m) || !positive(p.dither.omega_y_rps) || !positive(p.dither.omega_z_rps))
       throw std::invalid_argument(
           "qls ESC: refit_s, step_max_m >= step_min_m, significance and amplitude_tau_s must be > 0, "
-          "near_amplitude_m and near_radius_m >= 0");
+          "near_amplitude_m and near_radius_m >= 0, the dither's amplitude and frequencies > 0");
     reset_estimator();
   }
   std::string name() const override { return "qls"; }
@@ -58,10 +62,9 @@ class QuadraticSeeker final : public detail::DitheredSeeker {
   Vec2 centre_step(const Sample& sample) override {
     fit_.add(sample.t_s, sample.position_m, sample.cost);
     // The dither amplitude follows its target through a first-order lag, so the command never
-    // jumps when the mode changes.
-    const double target = near_ ? p_.near_amplitude_m / p_.dither.amplitude_m : 1.0;
+    // jumps when the mode or the autopilot's measured gain changes.
     const double pull = 1.0 - std::exp(-dt_s() / p_.amplitude_tau_s);
-    scale_ += pull * (target - scale_);
+    scale_ += pull * (scale_target_ - scale_);
     if (!have_plan_time_) {
       next_plan_s_ = sample.t_s + p_.refit_s;
       have_plan_time_ = true;
@@ -77,7 +80,27 @@ class QuadraticSeeker final : public detail::DitheredSeeker {
     return n <= per_tick ? to_go : Vec2(to_go * (per_tick / n));
   }
 
+  /// The dither's command scale that makes the aircraft's own oscillation (measured, not assumed)
+  /// the amplitude wanted: an autopilot of 1-2 rad/s passes only part of the dither, and what
+  /// the fit sees is the measured motion. Each axis' gain (measured amplitude over commanded) is
+  /// bounded to [0.05, 1.5] and the commanded dither's speed to half the envelope's rate cap,
+  /// leaving the other half for the centre's steps.
+  void adapt_amplitude() {
+    const double wanted = near_ ? p_.near_amplitude_m : p_.dither.amplitude_m;
+    const Vec2 omega(p_.dither.omega_y_rps, p_.dither.omega_z_rps);
+    const Vec2 measured = fit_.oscillation_amplitude_m(omega.x(), omega.y());
+    for (int i = 0; i < 2; ++i) {
+      const double commanded = scale_[i] * p_.dither.amplitude_m;
+      const double gain = fit_.blocks() * p_.fit.block_s >= p_.fit.window_s - p_.fit.block_s && commanded > 0.0
+                              ? std::clamp(measured[i] / commanded, 0.05, 1.5)
+                              : 1.0;  // until the window is full: the commanded amplitude
+      const double cap = 0.5 * rate_cap_mps_ / (omega[i] * p_.dither.amplitude_m);
+      scale_target_[i] = std::min(wanted / (gain * p_.dither.amplitude_m), cap);
+    }
+  }
+
   void plan() {
+    adapt_amplitude();
     const std::optional<QuadraticModel> m = fit_.fit();
     if (!m) return;  // not enough data or no excitation yet: hold
     model_ = *m;
@@ -119,12 +142,12 @@ class QuadraticSeeker final : public detail::DitheredSeeker {
     speed_mps_ = step.norm() / p_.refit_s;
   }
 
-  double dither_scale() const override { return scale_; }
+  Vec2 dither_scale() const override { return scale_; }
 
   void reset_estimator() override {
     fit_.reset();
     model_ = QuadraticModel{};
-    scale_ = 1.0;
+    scale_ = scale_target_ = Vec2::Ones();
     near_ = false;
     have_plan_time_ = false;
     radius_m_ = p_.step_max_m;
@@ -143,7 +166,8 @@ class QuadraticSeeker final : public detail::DitheredSeeker {
   QuadraticSeekerParams p_;
   QuadraticFit fit_;
   QuadraticModel model_;
-  double scale_ = 1.0;  // dither amplitude factor
+  double rate_cap_mps_;
+  Vec2 scale_ = Vec2::Ones(), scale_target_ = Vec2::Ones();  // dither amplitude factors, y and z
   bool near_ = false;
   bool have_plan_time_ = false;
   double next_plan_s_ = 0.0;

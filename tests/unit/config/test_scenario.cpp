@@ -268,3 +268,25 @@ TEST(Scenario, ControllerChoiceGoesThroughTheRegistry) {
 TEST(Scenario, MissingFileIsRefused) {
   EXPECT_THROW(upwash::config::load_scenario("/nonexistent/x.yaml"), ScenarioError);
 }
+
+TEST(Scenario, RobustnessConditionsAreScenarioOptions) {
+  const Scenario sc = parse_scenario(
+      "leader: {path: turn, turn_rate_dps: 3, turn_start_s: 30, turn_duration_s: 30}\n" + kMinimal +
+          "    noise_fraction: 0.01\n    bias_drift_per_s: 1e-4\n    autopilot: second-order\n"
+          "    second_order: {natural_freq_rps: 1}\n",
+      "test.yaml");
+  EXPECT_EQ(sc.leaders[0].path, upwash::config::PathKind::Turn);
+  const auto& f = sc.followers[0];
+  EXPECT_DOUBLE_EQ(f.effective_noise_std(), 0.01 * f.aircraft.own_induced_drag());
+  EXPECT_NEAR(f.effective_noise_std(), 5.1e-5, 0.1e-5) << "1 % of C_L^2 / (pi e0 AR)";
+  EXPECT_DOUBLE_EQ(f.bias_drift_per_s, 1e-4);
+  EXPECT_DOUBLE_EQ(f.second_order.natural_freq_rps, 1.0);
+  EXPECT_EQ(refusal(kMinimal + "    noise_fraction: 0.01\n    noise_std: 1e-8\n"),
+            "test.yaml: followers[0].noise_fraction: give either noise_std (absolute) or noise_fraction (of the own "
+            "induced drag)");
+  EXPECT_EQ(refusal("leaders: [{id: a, path: turn}, {id: b, lateral: 10b}]\n" + kMinimal),
+            "test.yaml: leaders[0].path: a turn is allowed with one leader only");
+  const Scenario back = parse_scenario(upwash::config::to_yaml(sc), "again.yaml");
+  EXPECT_EQ(back.followers[0].noise_fraction, 0.01) << "to_yaml keeps the new keys";
+  EXPECT_EQ(back.leaders[0].turn_rate_dps, 3.0);
+}

@@ -84,3 +84,27 @@ TEST(ReferenceFilter, TracksConstantVelocityWithoutLagAndSmoothsADither) {
   EXPECT_LT(worst_m, 0.2 * amplitude_m) << "the dither passes the filter";
   EXPECT_GT(worst_m, 0.0);
 }
+
+TEST(Follower, NoiseIsCounterBasedStandardNormal) {
+  // A pure function of (seed, n): the same value however often or in which order it is asked.
+  EXPECT_EQ(flight::measurement_noise(5, 123), flight::measurement_noise(5, 123));
+  EXPECT_NE(flight::measurement_noise(5, 123), flight::measurement_noise(6, 123));
+  double sum = 0.0, sum2 = 0.0;
+  const int n = 200000;
+  for (int k = 0; k < n; ++k) {
+    const double x = flight::measurement_noise(17, static_cast<std::uint64_t>(k));
+    sum += x;
+    sum2 += x * x;
+  }
+  EXPECT_NEAR(sum / n, 0.0, 0.01);
+  EXPECT_NEAR(sum2 / n, 1.0, 0.01);
+}
+
+TEST(Follower, MeasurementIsTruthPlusNoiseOfSampleNPlusTheDrift) {
+  auto path = flight::make_straight_path(152.0, Eigen::Vector3d::Zero());
+  const aero::AircraftParams params;
+  flight::Follower f("f", params, {-27, 20, 5}, flight::make_ideal_autopilot(), 1e-4, 99, at(*path, 0), params, 0.0,
+                     2e-7);
+  for (std::uint64_t n = 0; n < 5; ++n)
+    EXPECT_DOUBLE_EQ(f.measure(-1e-3), -1e-3 + 2e-7 * static_cast<double>(n) + 1e-4 * flight::measurement_noise(99, n));
+}

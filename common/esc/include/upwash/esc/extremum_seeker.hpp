@@ -113,7 +113,9 @@ struct QuadraticSeekerParams {
   QuadraticFitConfig fit;
   double refit_s = 1.0;  ///< a step is planned every refit_s [s]
   /// Far from the optimum: y gets a sin(w_y t), z a cos(w_z t); two frequencies so that H11, H22
-  /// and H12 are all observable; the amplitude shrinks to near_amplitude_m near the optimum.
+  /// and H12 are all observable. The amplitude is what the aircraft's measured oscillation is held
+  /// at (the command is scaled up for the autopilot's attenuation, within half the rate cap); it
+  /// shrinks to near_amplitude_m near the optimum.
   Dither dither;
   double near_amplitude_m = 0.025 * 9.144;  ///< dither amplitude once a significant bowl's minimum is near [m]
   double near_radius_m = 0.1 * 9.144;       ///< "near": the fitted minimum lies within this of the centre [m]

@@ -37,7 +37,7 @@ namespace upwash::esc {
 /// How the fit averages and how far back it looks.
 struct QuadraticFitConfig {
   double block_s = 0.05;    ///< samples averaged into one block [s]
-  double window_s = 6.0;    ///< blocks fitted: those of the last window_s [s]
+  double window_s = 8.0;    ///< blocks fitted: those of the last window_s [s] (why 8: quadratic_fit_esc.cpp)
   bool drift_term = false;  ///< fit a cost term linear in time (a drifting sensor bias)
 };
 
@@ -74,6 +74,10 @@ class QuadraticFit {
   /// The least-squares fit of the window, or none when the window holds fewer blocks than twice
   /// the parameters, or the positions do not determine them (no excitation, a degenerate path).
   [[nodiscard]] std::optional<QuadraticModel> fit() const;
+  /// The amplitude of the positions' oscillation at omega_y_rps in y and omega_z_rps in z over
+  /// the window (a least-squares sine and cosine on top of a straight line, so the centre's own
+  /// motion does not count) [m]; zero with too few blocks.
+  [[nodiscard]] Eigen::Vector2d oscillation_amplitude_m(double omega_y_rps, double omega_z_rps) const;
   /// Blocks currently in the window.
   [[nodiscard]] int blocks() const { return static_cast<int>(blocks_.size()); }
   /// Samples dropped as non-finite.
