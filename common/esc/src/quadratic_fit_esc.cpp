@@ -19,9 +19,10 @@ namespace upwash::esc {
 //   2.7 rad/s were as good behind the 2 rad/s autopilot but left 7 of 8 runs behind the 1 rad/s
 //   one short of the optimum (the command needed would break the rate cap). Two frequencies make
 //   H11, H22 and H12 separately observable (one frequency in sin and cos leaves trace(H)
-//   unobservable, docs/RESULTS.md). 0.08 b far out because there the gradient is small (~2e-6
-//   per m at 3 b) and the signal is gradient times amplitude; near the optimum the amplitude
-//   falls to 0.025 b, where the dither costs saving (1/2 H a^2 with the bowl's curvature: ~2 %).
+//   unobservable, docs/RESULTS.md). 0.08 b far out because there the gradient is small (~1e-5
+//   per m at 3 b, 2e-5 at the paper's start) and the signal is gradient times amplitude; near
+//   the optimum the amplitude falls to 0.025 b, where the dither costs saving (1/2 H a^2 with the
+//   bowl's curvature: 2-3 % in the robustness study).
 // - Window 8 s, refit every 1 s: the window holds about 1.5 periods of the slower dither and
 //   8000 samples; a longer window averages more noise but mixes positions further apart along
 //   the path (the bowl is quadratic only within ~0.1 b of the optimum).
