@@ -1,4 +1,5 @@
-// The three extremum seeking controllers of the paper behind one interface.
+// The extremum seeking controllers behind one interface: the paper's three (Newton-Raphson, classic EKF,
+// perturbation) and this project's quadratic peak seeker (qls, issue 13).
 // Positions are the follower's (y, z) in the leader's body frame [m]; the cost is
 // the measured Delta C_D [-], minimised.
 #pragma once
@@ -133,7 +134,7 @@ struct QuadraticSeekerParams {
 Vec2 newton_raphson_step(const Vec2& g, const Vec2& h_diag_per_m2, double gamma, HessianGuard guard,
                          double floor_per_m2);
 
-/// One interface, three implementations.
+/// One interface, four implementations.
 class ExtremumSeeker {
  public:
   virtual ~ExtremumSeeker() = default;
