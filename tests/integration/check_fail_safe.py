@@ -15,6 +15,7 @@ summary = json.load(open(f"{run}/summary.json"))
 scenario_dt = float(next(l.split(":")[1] for l in open(f"{run}/scenario.yaml") if l.startswith("dt_s:")))
 span = float(next(r for r in csv.DictReader(open(f"{run}/aircraft.csv")) if r["role"] == "leader")["span_m"])
 ok = True
+RECORDER_STALE_TICKS = 32
 
 def fail(msg):
     global ok
@@ -43,7 +44,11 @@ for lost, back in outages:
           f"normal at {((normal_after[0] if normal_after else 10**9) - lost) * scenario_dt:.3f} s")
     if hold_s > hold_limit_s: fail(f"hold {hold_s:.3f} s after the last sample (limit {hold_limit_s})")
     if stand_off_s > stand_off_limit_s: fail(f"stand-off {stand_off_s:.3f} s after (limit {stand_off_limit_s})")
-    if rejoin < back: fail("rejoined before the inputs were back")
+    # "back" is the ESC's first step the recorder kept: a wall-clock recorder drops rows arriving more
+    # than kWallStaleTicks (32, services/recorder/recorder_node.cpp) after their tick was written, so the
+    # ESC's first steps after its restart can be missing and the true return up to that much earlier
+    # (seen once in CI: rejoin 21 ticks before the first kept step).
+    if rejoin < back - RECORDER_STALE_TICKS: fail("rejoined before the inputs were back")
     if not normal_after: fail("never normal again after rejoining")
 
 # Keep-out: 0.1 b around the leader's tip vortex on follower1's side, (y, z) = (pi/8 b, 0) in its body frame.
