@@ -1,4 +1,5 @@
 #include "upwash/flight/follower.hpp"
+#include "upwash/flight/splitmix64.hpp"
 
 #include <cmath>
 #include <numbers>
@@ -53,15 +54,6 @@ double Follower::measure(double true_delta_cd) {
   if (noise_std_ > 0.0) m += noise_std_ * measurement_noise(noise_seed_, n);
   return m;
 }
-
-namespace {
-std::uint64_t splitmix64(std::uint64_t z) {
-  z += 0x9e3779b97f4a7c15ULL;
-  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-  return z ^ (z >> 31);
-}
-}  // namespace
 
 double measurement_noise(std::uint64_t seed, std::uint64_t n) {
   const std::uint64_t key = splitmix64(seed ^ splitmix64(2 * n)), key2 = splitmix64(seed ^ splitmix64(2 * n + 1));

@@ -1,3 +1,4 @@
+#include "upwash/flight/splitmix64.hpp"
 #include "upwash/study/montecarlo.hpp"
 
 #include "parallel_for.hpp"
@@ -14,13 +15,7 @@
 namespace upwash::study {
 namespace {
 
-/// SplitMix64: a well-mixed 64-bit value from a counter; the stream of run i depends on (seed, i) only.
-std::uint64_t splitmix64(std::uint64_t x) {
-  x += 0x9e3779b97f4a7c15ULL;
-  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
-  return x ^ (x >> 31);
-}
+using flight::splitmix64;
 
 /// Uniform doubles in [0, 1) from a counter-based stream (same numbers on every platform, unlike
 /// std::uniform_real_distribution).

@@ -1,3 +1,4 @@
+#include "upwash/flight/splitmix64.hpp"
 #include "upwash/study/robustness.hpp"
 
 #include "parallel_for.hpp"
@@ -13,12 +14,7 @@
 namespace upwash::study {
 namespace {
 
-std::uint64_t splitmix64(std::uint64_t x) {
-  x += 0x9e3779b97f4a7c15ULL;
-  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
-  return x ^ (x >> 31);
-}
+using flight::splitmix64;
 
 /// Follows each follower's centre, true position and true drag tick by tick, for the run's figures.
 class RobustnessMonitor final : public sim::RunObserver {
