@@ -110,7 +110,7 @@ std::optional<QuadraticModel> QuadraticFit::fit() const {
   Eigen::VectorXd phi(p);
   const auto regressor = [&](const Block& b) {
     const Eigen::Vector2d d = (b.position_m - ref) / L;
-    phi << 1.0, d.x(), d.y(), 0.5 * d.x() * d.x(), d.x() * d.y(), 0.5 * d.y() * d.y(), 0.0;
+    phi.head<6>() << 1.0, d.x(), d.y(), 0.5 * d.x() * d.x(), d.x() * d.y(), 0.5 * d.y() * d.y();
     if (p == 7) phi[6] = (b.t_s - t_ref) / T;
   };
   for (const Block& b : blocks_) {
