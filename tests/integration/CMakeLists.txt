@@ -1,9 +1,9 @@
 # Tests that run the executables as a user would.
-add_test(NAME lab_cli_test COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/lab_cli_test.sh $<TARGET_FILE:upwash-lab>
-                                   ${PROJECT_SOURCE_DIR})
-# Under ASan + UBSan it takes 267 s on the 2-core project machine (10 s in Release; measured
-# 2026-12-18, tests/run on a clean clone): the timeout leaves room for a slower machine.
-set_tests_properties(lab_cli_test PROPERTIES TIMEOUT 900)
+if(TARGET upwash-lab)
+  add_test(NAME lab_cli_test COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/lab_cli_test.sh $<TARGET_FILE:upwash-lab>
+                                     ${PROJECT_SOURCE_DIR})
+  set_tests_properties(lab_cli_test PROPERTIES TIMEOUT 900)
+endif()
 
 # Multi-process runs: each case in its own private network namespace (tests/netns-run), on its
 # own DDS domain, bounded in time.

@@ -22,9 +22,15 @@ scenario() {
   sed -e "s/^duration_s: .*/duration_s: $1/" -e "s/^clock: .*/clock: $2/" -e "s/^dt_s: .*/dt_s: ${3:-0.001}/" \
     "$src/deploy/scenarios/${4:-paper-3uav}.yaml" > "$tmp/scenario.yaml"
 }
-launch_run() {  # launch_run OUT [launcher flags...]: exit code of upwash-launch
-  local out="$1"; shift
+launch_run() {  # launch_run OUT [launcher flags...]: exit code of upwash-launch (its stderr's end when not 0)
+  local out="$1" rc; shift
   "$launch" --scenario "$tmp/scenario.yaml" --out "$out" --domain "$domain" "$@" > "$out.stdout" 2> "$out.stderr"
+  rc=$?
+  if [ "$rc" -ne 0 ]; then
+    echo "upwash-launch exited $rc; the end of its stderr:"
+    grep -v '^\[launch\] tick ' "$out.stderr" | tail -n 12 | sed 's/^/  | /'
+  fi
+  return "$rc"
 }
 converged() {  # converged RUN_DIR: every follower in summary.json converged
   /usr/bin/python3 -c "
