@@ -7,6 +7,7 @@
 #include "upwash/sim/run_folder.hpp"
 
 #include <iostream>
+#include <stdexcept>
 #include <unistd.h>
 
 namespace upwash::lab {
@@ -22,10 +23,15 @@ struct Options {
 int run(const Options& o) {
   config::Scenario sc = config::load_scenario(o.scenario_path);
   apply_tuned_file(sc, o.tuned_path);
+  sim::RunOptions run_options;
+  try {
+    sim::check_tracks_fit(sc, run_options.tally);  // before the run folder is made
+  } catch (const std::length_error& e) {
+    throw std::runtime_error(o.scenario_path + ": " + e.what());
+  }
   const std::filesystem::path dir(o.out_dir);
   sim::RunFolderWriter writer(dir, sc);
   Progress progress("sim " + sc.name);
-  sim::RunOptions run_options;
   run_options.observer = &writer;
   run_options.progress = [&](std::uint64_t k, std::uint64_t n) {
     progress.update(static_cast<double>(k) / static_cast<double>(n));

@@ -14,7 +14,13 @@ void add_tuned_option(CLI::App& cmd, std::string& path) {
 void apply_tuned_file(config::Scenario& scenario, const std::string& path) {
   if (path.empty()) return;
   const study::NoiseCovariances tuned = study::load_tuned_file(path);
-  if (study::apply_to_newton_raphson_followers(scenario, tuned) == 0)
+  int applied = 0;
+  try {
+    applied = study::apply_to_newton_raphson_followers(scenario, tuned);
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(path + ": " + e.what());
+  }
+  if (applied == 0)
     throw std::invalid_argument(path + ": the scenario has no Newton-Raphson follower to apply it to");
 }
 

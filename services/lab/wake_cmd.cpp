@@ -1,13 +1,12 @@
 // upwash-lab wake: induced velocity and coefficients at points read from a CSV.
 #include "lab.hpp"
 #include "model_options.hpp"
-
-#include "upwash/params/numbers.hpp"
+#include "points_csv.hpp"
 
 #include <cstdio>
 #include <fstream>
 #include <iostream>
-#include <sstream>
+#include <stdexcept>
 
 namespace upwash::lab {
 namespace {
@@ -17,39 +16,11 @@ struct Options {
   ModelSetup model;
 };
 
-/// Reads the whole x,y,z file first, so a bad line stops the command before anything is written.
-std::vector<Eigen::Vector3d> read_points(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error(path + ": cannot be read");
-  std::string line;
-  if (!std::getline(in, line)) throw std::runtime_error(path + ": empty file (expected header x,y,z)");
-  if (!line.empty() && line.back() == '\r') line.pop_back();
-  if (line != "x,y,z") throw std::runtime_error(path + ":1: expected header 'x,y,z', got '" + line + "'");
-  std::vector<Eigen::Vector3d> points;
-  for (int number = 2; std::getline(in, line); ++number) {
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    if (line.empty()) continue;
-    std::stringstream row(line);
-    Eigen::Vector3d p;
-    std::string cell;
-    int n = 0;
-    for (; n < 4 && std::getline(row, cell, ','); ++n) {
-      if (n == 3) break;
-      try {
-        p[n] = params::parse_double(cell);  // refuses trailing characters and non-finite values
-      } catch (const std::invalid_argument&) {
-        throw std::runtime_error(path + ":" + std::to_string(number) + ": '" + cell + "' is not a number");
-      }
-    }
-    if (n != 3) throw std::runtime_error(path + ":" + std::to_string(number) + ": expected 3 values x,y,z");
-    points.push_back(p);
-  }
-  return points;
-}
-
 int run(Options& o) {
   o.model.apply();
-  const std::vector<Eigen::Vector3d> points = read_points(o.points_path);
+  std::ifstream in(o.points_path);
+  if (!in) throw std::runtime_error(o.points_path + ": cannot be read");
+  const std::vector<Eigen::Vector3d> points = parse_points_csv(in, o.points_path);
   const aero::WakeModel model(o.model.wake);
   const aero::AircraftParams& a = o.model.aircraft;
   std::printf("x,y,z,V_X,V_Y,V_Z,dCL,dCD\n");

@@ -436,7 +436,11 @@ class FollowerNode {
       } else if (wall_) {
         latest_command_m_ = service::from_message(c);  // hold-last: the newest command wins
         latest_command_tick_ = c.tick;
-        command_at_s_ = static_cast<double>(current_) * sc_.dt_s;
+        // Fresh as of the sample it answers (tick c.tick - 1), not as of its arrival: a restarted
+        // ESC publishes its last commands again (publish_recent), and one this aircraft had missed
+        // must not look like the ESC's return (CI, 2026-12-19: rejoined 79 ms before the ESC's
+        // first new step).
+        command_at_s_ = static_cast<double>(c.tick - 1) * sc_.dt_s;
       } else {
         command_for_next_ = true;
         latest_command_m_ = service::from_message(c);
@@ -581,7 +585,7 @@ class FollowerNode {
   dds::Writer<dds::FollowerStatus> status_;
   service::JournalOf<FollowerRecord> journal_;
   flight::FailSafe fail_safe_;
-  double command_at_s_ = 0.0;  ///< wall clock: tick time when the newest command came
+  double command_at_s_ = 0.0;  ///< wall clock: tick time of the sample the newest command answers
   double reply_at_s_ = 0.0;    ///< wall clock: tick time of the newest reply in time
   FollowerRecord flown_{};  ///< the tick flown last, journalled once its outcome is known
   struct Republished {  ///< a tick's outputs, to publish again

@@ -17,10 +17,13 @@ if(UPWASH_BUILD_DDS)
   set(_vendor ${UPWASH_DDS_VENDOR})
 endif()
 
-add_test(NAME install.version
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/version_test.sh ${PROJECT_SOURCE_DIR} ${PROJECT_VERSION} ${_vendor}
-                 ${_program_files})
-set_tests_properties(install.version PROPERTIES LABELS "install" TIMEOUT 60)
+# (A build without programs, tests/run's sanitizer build, has nothing to ask.)
+if(_programs)
+  add_test(NAME install.version
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/version_test.sh ${PROJECT_SOURCE_DIR} ${PROJECT_VERSION} ${_vendor}
+                   ${_program_files})
+  set_tests_properties(install.version PROPERTIES LABELS "install" TIMEOUT 60)
+endif()
 
 if(UPWASH_BUILD_DDS)
   add_test(NAME install.tree

@@ -3,6 +3,10 @@ if(TARGET upwash-lab)
   add_test(NAME lab_cli_test COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/lab_cli_test.sh $<TARGET_FILE:upwash-lab>
                                      ${PROJECT_SOURCE_DIR})
   set_tests_properties(lab_cli_test PROPERTIES TIMEOUT 900)
+  # tests/corpus: bad scenarios and points files, each refused with the one line it names.
+  add_test(NAME corpus COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/corpus_test.sh $<TARGET_FILE:upwash-lab>
+                               ${PROJECT_SOURCE_DIR})
+  set_tests_properties(corpus PROPERTIES TIMEOUT 120)
 endif()
 
 # Multi-process runs: each case in its own private network namespace (tests/netns-run), on its
@@ -44,12 +48,19 @@ if(UPWASH_BUILD_DDS)
     set_tests_properties(distributed_formation-${formation} PROPERTIES LABELS "${labels}" TIMEOUT 600 RUN_SERIAL TRUE)
   endforeach()
   # One run across three test hosts (network namespaces), clean and with lossy links.
-  foreach(case lockstep lossy)
+  # mixed: host c on the other vendor's build; run once, from the default vendor's build (not `dds`:
+  # from the other build it would be the same pair of vendors again).
+  foreach(case lockstep lossy mixed)
     math(EXPR domain "${domain} + 1")
     add_test(NAME hosts_${case}
              COMMAND ${PROJECT_SOURCE_DIR}/tests/netns-run ${CMAKE_CURRENT_SOURCE_DIR}/hosts_run_test.sh
                      ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR} ${case} ${domain})
-    set_tests_properties(hosts_${case} PROPERTIES LABELS "dds;integration" TIMEOUT 300 RUN_SERIAL TRUE)
+    set(labels "dds;integration")
+    if(case STREQUAL "mixed")
+      set(labels "integration")
+    endif()
+    set_tests_properties(hosts_${case} PROPERTIES LABELS "${labels}" TIMEOUT 300 RUN_SERIAL TRUE
+                                                  SKIP_RETURN_CODE 77)
   endforeach()
   # The systemd units' start script and flags (deploy/systemd).
   add_test(NAME systemd_start COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/systemd_start_test.sh ${PROJECT_BINARY_DIR}

@@ -4,7 +4,8 @@
 # deploy/deployments/three-hosts.yaml. Runs inside tests/netns-run.
 # usage: hosts_run_test.sh BUILD_DIR SOURCE_DIR CASE DOMAIN
 #   CASE: lockstep (4 s of the paper scenario) | lossy (2 s, 10 % of the UDP datagrams into every
-#         host dropped) ; both must equal the in-process run byte for byte.
+#         host dropped) | mixed (4 s, host c on the other DDS vendor's build, build/test-OTHER of
+#         the source tree; skipped, 77, without it); each must equal the in-process run byte for byte.
 set -uo pipefail
 build="$1"; src="$2"; case_name="$3"; domain="$4"
 source "$src/tests/integration/hosts.sh"
@@ -17,9 +18,19 @@ check() {  # check NAME COMMAND...: passes when COMMAND succeeds
   if "$@"; then passed=$((passed + 1)); else failed=$((failed + 1)); echo "FAIL: $name"; fi
 }
 
+declare -A launcher=([a]="$launch" [b]="$launch" [c]="$launch")
 case "$case_name" in
   lockstep) duration=4; loss=0 ;;
   lossy) duration=2; loss=10 ;;
+  mixed)
+    duration=4; loss=0
+    own=$("$launch" --version | awk '/^DDS vendor:/ {print $3}')
+    other=$(grep -v '^#' "$src/common/dds/VENDORS" | grep -vx "$own" | head -1)
+    launcher[c]="$src/build/test-$other/services/launch/upwash-launch"
+    if [ ! -x "${launcher[c]}" ]; then
+      echo "SKIPPED: no $other build in $src/build/test-$other (tests/run builds it before testing)"; exit 77
+    fi
+    echo "host c on $other, hosts a and b on $own" ;;
   *) echo "hosts_run_test.sh: unknown case $case_name" >&2; exit 2 ;;
 esac
 sed -e "s/^duration_s: .*/duration_s: $duration/" -e "s/^clock: .*/clock: lockstep/" \
@@ -34,7 +45,7 @@ trap 'hosts_down; rm -rf "$tmp"' EXIT
 
 declare -A pid
 for h in a b c; do
-  on_host_bg "$h" "$launch" --scenario "$tmp/scenario.yaml" --deployment "$tmp/deployment.yaml" --host "$h" \
+  on_host_bg "$h" "${launcher[$h]}" --scenario "$tmp/scenario.yaml" --deployment "$tmp/deployment.yaml" --host "$h" \
     --out "$tmp/$h" > "$tmp/$h.stdout" 2> "$tmp/$h.stderr"
   pid[$h]=$!
 done
@@ -52,6 +63,11 @@ import json; s=json.load(open('$tmp/a/summary.json')); p={x['name']: x for x in 
 assert len(p)==9 and s['run_id']=='$run_id', s['processes']
 assert p['uav/follower1']['host']=='b' and p['wake/1']['host']=='c' and p['clock']['host']=='a', p
 assert all(x.get('vendor') and x.get('pid') for x in p.values()), p"
+if [ "$case_name" = mixed ]; then
+  check "mixed: host c's processes on $other, the others on $own" /usr/bin/python3 -c "
+import json; s=json.load(open('$tmp/a/summary.json')); assert s['vendor']=='mixed', s['vendor']
+for x in s['processes']: assert x['vendor']==('$other' if x['host']=='c' else '$own'), x"
+fi
 for h in b c; do
   check "host $h reports its share" /usr/bin/python3 -c "
 import json; r=json.load(open('$tmp/$h/host-$h.json')); assert r['host']=='$h' and len(r['processes'])==3, r

@@ -1,5 +1,7 @@
 #include "upwash/config/scenario.hpp"
 
+#include "upwash/params/numbers.hpp"
+
 #include <yaml-cpp/yaml.h>
 
 #include <climits>
@@ -472,6 +474,11 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& source)
   check_separation(sc, top);
   check_dither(sc, top);
   top.finish();
+  // Tick k's time is k * dt_s and ticks() rounds duration_s / dt_s to a whole number: both are
+  // exact only up to 2^53 ticks (and the rounding is undefined far beyond).
+  if (!(sc.duration_s / sc.dt_s <= 9007199254740992.0))
+    top.fail("duration_s", params::format_double(sc.duration_s) + " s is more than 2^53 ticks of dt_s " +
+                               params::format_double(sc.dt_s) + " s, beyond which tick times are not exact");
   if (sc.ticks() < 1) top.fail("duration_s", "shorter than one tick");
   return sc;
 }

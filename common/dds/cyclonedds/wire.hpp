@@ -60,3 +60,56 @@ void set_array(double (&to)[N], const std::array<double, N>& from) {
 }
 
 }  // namespace upwash::dds::detail
+
+#include <dds/ddsi/ddsi_cdrstream.h>
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+namespace upwash::dds::detail {
+
+/// `wire` serialized by Cyclone's CDR stream writer with the type's ops, in this machine's byte
+/// order and the least XCDR version the type allows, as its writers send it (encapsulation header
+/// CDR_LE/CDR_BE or CDR2_LE/CDR2_BE, then CDR).
+template <class Msg>
+std::vector<std::uint8_t> serialize_wire(const typename Wire<Msg>::type& wire) {
+  const dds_topic_descriptor_t& desc = Wire<Msg>::descriptor();
+  const std::uint16_t xcdr = dds_stream_minimum_xcdr_version(desc.m_ops);
+  dds_ostream_t os;
+  dds_ostream_init(&os, 0, xcdr);
+  dds_stream_write(&os, reinterpret_cast<const char*>(&wire), desc.m_ops);
+  const bool little = DDSRT_ENDIAN == DDSRT_LITTLE_ENDIAN;
+  const std::uint8_t id = static_cast<std::uint8_t>((xcdr == 2 ? 0x06 : 0x00) | (little ? 0x01 : 0x00));
+  std::vector<std::uint8_t> out(4 + os.m_index, 0x00);  // the header: 0x00 id 0x00 0x00
+  out[1] = id;
+  std::copy(os.m_buffer, os.m_buffer + os.m_index, out.begin() + 4);
+  dds_ostream_fini(&os);
+  return out;
+}
+
+/// `bytes` checked and read into `wire` as Cyclone's receive path does: the encapsulation header
+/// gives the byte order and XCDR version, dds_stream_normalize_data validates (and byte-swaps)
+/// the CDR against the type's ops, dds_stream_read reads it. False when the header is not a plain
+/// CDR one or normalisation refuses the data.
+template <class Msg>
+bool deserialize_wire(std::span<const std::uint8_t> bytes, typename Wire<Msg>::type& wire) {
+  if (bytes.size() < 4 || bytes[0] != 0x00) return false;
+  const std::uint8_t id = bytes[1];
+  if (id != 0x00 && id != 0x01 && id != 0x06 && id != 0x07) return false;  // CDR, CDR2; BE, LE
+  const bool data_little = (id & 0x01) != 0;
+  const bool bswap = data_little != (DDSRT_ENDIAN == DDSRT_LITTLE_ENDIAN);
+  const std::uint32_t xcdr = id >= 0x06 ? 2u : 1u;  // XCDR version
+  std::vector<char> data(bytes.begin() + 4, bytes.end());
+  const auto size = static_cast<std::uint32_t>(data.size());
+  const dds_topic_descriptor_t& desc = Wire<Msg>::descriptor();
+  std::uint32_t offset = 0;
+  if (dds_stream_normalize_data(data.data(), &offset, size, bswap, xcdr, desc.m_ops) == nullptr) return false;
+  dds_istream_t is;
+  dds_istream_init(&is, size, data.data(), xcdr);
+  dds_stream_read(&is, reinterpret_cast<char*>(&wire), desc.m_ops);
+  dds_istream_fini(&is);
+  return true;
+}
+
+}  // namespace upwash::dds::detail

@@ -36,3 +36,36 @@ void set_bounded(eprosima::fastrtps::fixed_string<N>& to, const std::string& fro
 }
 
 }  // namespace upwash::dds::detail
+
+#include <fastdds/rtps/common/SerializedPayload.h>
+
+#include <algorithm>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+namespace upwash::dds::detail {
+
+/// `wire` serialized by its fastddsgen type support, as a DataWriter does (encapsulation header,
+/// then CDR).
+template <class Msg>
+std::vector<std::uint8_t> serialize_wire(const typename Wire<Msg>::type& wire) {
+  typename Wire<Msg>::support support;
+  auto* data = const_cast<typename Wire<Msg>::type*>(&wire);  // the type support's API is not const
+  eprosima::fastrtps::rtps::SerializedPayload_t payload(support.getSerializedSizeProvider(data)());
+  if (!support.serialize(data, &payload)) throw Error("Fast DDS could not serialize a sample");
+  return {payload.data, payload.data + payload.length};
+}
+
+/// `bytes` deserialised into `wire` by its fastddsgen type support, as a DataReader's take does;
+/// false when Fast DDS refuses them (it throws nothing else it catches itself).
+template <class Msg>
+bool deserialize_wire(std::span<const std::uint8_t> bytes, typename Wire<Msg>::type& wire) {
+  typename Wire<Msg>::support support;
+  eprosima::fastrtps::rtps::SerializedPayload_t payload(static_cast<std::uint32_t>(bytes.size()));
+  std::copy(bytes.begin(), bytes.end(), payload.data);
+  payload.length = static_cast<std::uint32_t>(bytes.size());
+  return support.deserialize(&payload, &wire);
+}
+
+}  // namespace upwash::dds::detail

@@ -11,7 +11,9 @@
 //   ReaderCore(same arguments) with take<WireType>(max, consume(const WireType&)),
 //     wait(ns), status(), on_data_available(std::function<void()>), member `topic`;
 //   WaitSetCore(shared_ptr<ParticipantCore>) with attach, detach, wait, wake;
-//   Wire<Msg>::type, to_wire(const Msg&, Wire<Msg>::type&), from_wire(const Wire<Msg>::type&).
+//   Wire<Msg>::type, to_wire(const Msg&, Wire<Msg>::type&), from_wire(const Wire<Msg>::type&),
+//   serialize_wire<Msg>(const Wire<Msg>::type&) (encapsulation header, then CDR) and
+//   deserialize_wire<Msg>(span of bytes, Wire<Msg>::type&) -> bool, the vendor's own code.
 #pragma once
 
 #include <memory>
@@ -21,6 +23,7 @@
 #include "through_wire.hpp"
 #include "upwash/dds/participant.hpp"
 #include "upwash/dds/reader.hpp"
+#include "upwash/dds/serialized.hpp"
 #include "upwash/dds/waitset.hpp"
 #include "upwash/dds/writer.hpp"
 
@@ -131,10 +134,26 @@ Msg detail::through_wire(const Msg& sample) {
   return detail::from_wire(wire);
 }
 
-#define UPWASH_DDS_INSTANTIATE(Msg) \
-  template class Writer<Msg>;       \
-  template class Reader<Msg>;       \
-  template Msg detail::through_wire(const Msg&);
+template <class Msg>
+std::vector<std::uint8_t> serialize(const Msg& sample) {
+  typename detail::Wire<Msg>::type wire{};
+  detail::to_wire(sample, wire);
+  return detail::serialize_wire<Msg>(wire);
+}
+
+template <class Msg>
+std::optional<Msg> deserialize(std::span<const std::uint8_t> bytes) {
+  typename detail::Wire<Msg>::type wire{};
+  if (!detail::deserialize_wire<Msg>(bytes, wire)) return std::nullopt;
+  return detail::from_wire(wire);
+}
+
+#define UPWASH_DDS_INSTANTIATE(Msg)                                                    \
+  template class Writer<Msg>;                                                          \
+  template class Reader<Msg>;                                                          \
+  template Msg detail::through_wire(const Msg&);                                       \
+  template std::vector<std::uint8_t> serialize(const Msg&);                            \
+  template std::optional<Msg> deserialize(std::span<const std::uint8_t>);
 UPWASH_DDS_FOR_EACH_MESSAGE(UPWASH_DDS_INSTANTIATE)
 #undef UPWASH_DDS_INSTANTIATE
 

@@ -3,9 +3,30 @@
 #include "upwash/aero/wake_model.hpp"
 #include "upwash/sim/factory.hpp"
 
+#include <unistd.h>
+
+#include <cstdio>
+#include <stdexcept>
 #include <utility>
 
 namespace upwash::sim {
+
+void check_tracks_fit(const config::Scenario& scenario, const TallyOptions& options) {
+  const bool need_tracks = options.keep_tracks || options.find_optima ||
+                           options.known_optima.size() == scenario.followers.size();
+  if (!need_tracks) return;
+  const double bytes = static_cast<double>(scenario.ticks()) * static_cast<double>(scenario.followers.size()) *
+                       static_cast<double>(sizeof(TrackPoint));
+  const double physical = static_cast<double>(sysconf(_SC_PHYS_PAGES)) * static_cast<double>(sysconf(_SC_PAGE_SIZE));
+  if (!(physical > 0.0) || bytes <= 0.5 * physical) return;
+  char text[320];
+  std::snprintf(text, sizeof text,
+                "duration_s: %g s is %.3g ticks of dt_s %g s; the run keeps every follower's track in memory, "
+                "%zu B a tick each: %.3g GB, more than half of this machine's %.3g GB; shorten duration_s",
+                scenario.duration_s, static_cast<double>(scenario.ticks()), scenario.dt_s, sizeof(TrackPoint),
+                bytes / 1e9, physical / 1e9);
+  throw std::length_error(text);
+}
 
 RunTally::RunTally(const config::Scenario& scenario, const TallyOptions& options)
     : scenario_(scenario),
@@ -15,6 +36,7 @@ RunTally::RunTally(const config::Scenario& scenario, const TallyOptions& options
       find_optima_(options.find_optima && options.known_optima.size() != scenario.followers.size()),
       followers_(scenario.followers.size()),
       results_(scenario.followers.size()) {
+  check_tracks_fit(scenario, options);
   const bool known = options.known_optima.size() == scenario.followers.size();
   for (std::size_t i = 0; i < results_.size(); ++i) {
     results_[i].id = scenario.followers[i].id;

@@ -62,7 +62,8 @@ NoiseCovariances parse_tuned_yaml(const std::string& yaml_text, const std::strin
   }
   if (!root.IsMap()) throw TunedFileError(source + ": (top level): expected a mapping with q_diag and r_diag");
   for (const auto& kv : root) {
-    const std::string key = kv.first.as<std::string>();
+    if (!kv.first.IsScalar()) throw TunedFileError(source + ": (top level): a key that is not a name");
+    const std::string key = kv.first.Scalar();
     if (key != "q_diag" && key != "r_diag")
       throw TunedFileError(source + ": " + key + ": unknown key (a tuned file holds q_diag and r_diag only)");
   }
@@ -94,7 +95,7 @@ int apply_to_newton_raphson_followers(config::Scenario& scenario, const NoiseCov
     if (!f.controller.chosen_is<esc::NewtonRaphsonParams>()) continue;
     esc::NewtonRaphsonFilter::Config& filter = f.controller.params<esc::NewtonRaphsonParams>().filter;
     if (c.r_diag.size() != 1 && c.r_diag.size() != static_cast<std::size_t>(filter.differences))
-      throw std::invalid_argument("tuned r_diag has " + std::to_string(c.r_diag.size()) + " entries; follower " + f.id +
+      throw std::invalid_argument("r_diag: has " + std::to_string(c.r_diag.size()) + " entries; follower " + f.id +
                                   " needs 1 or " + std::to_string(filter.differences) + " (nr.differences)");
     filter.q_diag = c.q_diag;
     filter.r_diag = c.r_diag;

@@ -95,7 +95,7 @@ config::Scenario condition_scenario(const config::Scenario& base, const Robustne
     l.path = c.path;
     l.meander_amplitude_m = 0.2 * b;  // DESIGN's meander: 0.2 b, 40 s (meander-second-order.yaml)
     l.meander_period_s = 40.0;
-    l.turn_rate_dps = 3.0;  // issue 13: 3 deg/s for 30 s, from 30 s (the follower is still seeking)
+    l.turn_rate_dps = 3.0;  // the turn studied: 3 deg/s for 30 s, from 30 s (the follower is still seeking)
     l.turn_start_s = 30.0;
     l.turn_duration_s = 30.0;
   }

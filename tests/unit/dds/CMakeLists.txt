@@ -34,6 +34,7 @@ add_executable(upwash_dds_tests
   test_reader.cpp
   test_roundtrip.cpp
   test_schema.cpp
+  test_serialized.cpp
   test_status.cpp
   test_waitset.cpp)
 target_link_libraries(upwash_dds_tests PRIVATE upwash::dds GTest::gtest_main)
@@ -71,6 +72,7 @@ endfunction()
 upwash_add_dds_test(dds.qos        "Qos.*")
 upwash_add_dds_test(dds.roundtrip  "RoundTrip.*")
 upwash_add_dds_test(dds.schema     "Schema.*")
+upwash_add_dds_test(dds.serialized "Serialized.*")
 upwash_add_dds_test(dds.instances  "Instances.*")
 upwash_add_dds_test(dds.durability "Durability.*")
 upwash_add_dds_test(dds.status     "Status.*")

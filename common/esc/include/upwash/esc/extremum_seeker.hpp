@@ -1,5 +1,5 @@
 // The extremum seeking controllers behind one interface: the paper's three (Newton-Raphson, classic EKF,
-// perturbation) and this project's quadratic peak seeker (qls, issue 13).
+// perturbation) and this project's quadratic peak seeker (qls).
 // Positions are the follower's (y, z) in the leader's body frame [m]; the cost is
 // the measured Delta C_D [-], minimised.
 #pragma once

@@ -52,6 +52,11 @@ struct TallyOptions {
   std::vector<Optimum> known_optima;  ///< one per follower: use these instead of searching (studies)
 };
 
+/// Refuses (std::length_error, "duration_s: ... REASON") a run whose tracks `options` needs kept in
+/// memory would take more than half of this machine's physical memory; RunTally checks it too,
+/// but a caller that creates files first calls it before them.
+void check_tracks_fit(const config::Scenario& scenario, const TallyOptions& options);
+
 /// Accumulates a run's results follower by follower and tick by tick.
 class RunTally {
  public:

@@ -1,4 +1,4 @@
-// The robustness study (issue 13): every registered controller under every condition outside the
+// The robustness study (docs/RESULTS.md, "Robustness"): every registered controller under every condition outside the
 // paper's ideal (drag noise, a real autopilot, a manoeuvring leader), over Monte Carlo starts.
 //
 // Conditions (default_conditions(); each one a change of the base scenario's single follower and
@@ -44,7 +44,7 @@ struct RobustnessCondition {
   double deadline_s = 120.0;  ///< success needs convergence by then [s]
 };
 
-/// The six conditions of issue 13, in the order above.
+/// The six conditions studied, in the order above.
 std::vector<RobustnessCondition> default_conditions();
 
 /// `base` (one leader, one or more followers behind it) with condition `c` and controller `controller`

@@ -1,0 +1,2 @@
+# error: followers: required: a list of at least one follower
+name: corpus

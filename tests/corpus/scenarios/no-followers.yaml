@@ -1,0 +1,3 @@
+# error: followers: required: a list of at least one follower
+name: corpus
+followers: []

@@ -1,0 +1,3 @@
+# error: (top level): expected a mapping
+- name: corpus
+- followers: []

@@ -1,0 +1,6 @@
+# error: speed: unknown key
+name: corpus
+followers:
+  - id: follower1
+    start: [-3b, 2.4b, 0.6b]
+speed: 3
