@@ -22,10 +22,15 @@ def fail(msg):
     ok = False
     print("FAIL:", msg)
 
-# The outages: gaps of more than 0.1 s between follower1's consecutive ESC steps (esc_state.csv has
-# a row when the ESC stepped on a sample, so it shows both the ESC's and the shard's outage).
+# The outages: gaps of more than OUTAGE_S between follower1's consecutive ESC steps (esc_state.csv
+# has a row when the ESC stepped on a sample, so it shows both the ESC's and the shard's outage).
+# Each injected outage lasts at least the 2.5 s restart back-off. Shorter gaps are replies that came
+# late on a busy machine (CI, 2026-12-20: five of 110-170 ms late in one run), which the follower
+# rides through below hold_after_s; they are not outages, and a stand-off they caused would fail
+# the check after the outages' own.
+OUTAGE_S = 1.0
 ticks = sorted(int(r["tick"]) for r in csv.DictReader(open(f"{run}/esc_state.csv")) if r["id"] == "follower1")
-outages = [(a, b) for a, b in zip(ticks, ticks[1:]) if (b - a) * scenario_dt > 0.1]
+outages = [(a, b) for a, b in zip(ticks, ticks[1:]) if (b - a) * scenario_dt > OUTAGE_S]
 if len(outages) != 2:
     fail(f"expected 2 outages of follower1's ESC steps, found {len(outages)}: {outages}")
 
@@ -50,6 +55,11 @@ for lost, back in outages:
     # (seen once in CI: rejoin 21 ticks before the first kept step).
     if rejoin < back - RECORDER_STALE_TICKS: fail("rejoined before the inputs were back")
     if not normal_after: fail("never normal again after rejoining")
+
+# A late reply is ridden through: follower1 stands off only during the outages.
+for r in status:
+    if r["mode"] == "stand-off" and not any(lost < int(r["tick"]) <= back for lost, back in outages):
+        fail(f"stood off at tick {r['tick']}, outside the outages")
 
 # Keep-out: 0.1 b around the leader's tip vortex on follower1's side, (y, z) = (pi/8 b, 0) in its body frame.
 poses = {}
