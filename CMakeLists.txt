@@ -16,10 +16,10 @@ option(UPWASH_BUILD_TESTS "Build unit tests" ON)
 option(UPWASH_BUILD_BENCH "Build benchmarks" ON)
 option(UPWASH_BUILD_DDS "Build the DDS layer and services" ON)
 option(UPWASH_BUILD_LAB "Build upwash-lab, the offline CLI (tests/run's sanitizer build leaves it out)" ON)
-# A second vendor's test build needs only what touches DDS: the other unit tests do not depend on
-# the vendor and already ran in the first vendor's build (tests/run).
 option(UPWASH_BUILD_SLOW_TESTS "Build the unit tests labelled slow (tests/run's sanitizer pass skips them)" ON)
 option(UPWASH_BUILD_FUZZ "Build the libFuzzer targets of tests/fuzz (clang; tests/fuzz/run)" OFF)
+# A second vendor's test build needs only what touches DDS: the other unit tests do not depend on
+# the vendor and already ran in the first vendor's build (tests/run).
 option(UPWASH_TESTS_DDS_ONLY "Build only the unit tests of dds, service and launch" OFF)
 # The vendor list lives in common/dds/VENDORS (one per line, the first the default).
 file(STRINGS ${PROJECT_SOURCE_DIR}/common/dds/VENDORS UPWASH_DDS_VENDORS REGEX "^[a-z]")

@@ -167,8 +167,9 @@ void add_robustness_command(CLI::App& app, int& exit_code) {
   auto o = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand(
       "robustness",
-      "The controllers outside the ideal (docs/RESULTS.md, Robustness): every controller x every condition (noise, autopilot, meander, turn) over random starts: success "
-      "rate, convergence time, final error, saving kept, envelope violations");
+      "The controllers outside the ideal (docs/RESULTS.md, Robustness): every controller x every condition "
+      "(noise, autopilot, meander, turn) over random starts: success rate, convergence time, final error, "
+      "saving kept, envelope violations");
   cmd->add_option("--scenario", o->scenario_path,
                   "base scenario: one leader, followers behind it, their controllers' parameters (default: paper-single)");
   cmd->add_option("--runs", o->runs, "runs per controller and condition")->capture_default_str();

@@ -15,14 +15,14 @@ passed=0; failed=0
 verdict() {  # verdict NAME PROBLEM: PROBLEM "" passes
   if [ -z "$2" ]; then passed=$((passed + 1)); else failed=$((failed + 1)); echo "FAIL: $1: $2"; fi
 }
-# refused NAME RC WANT MODE: why the refusal in $tmp/err is not the one wanted ("" if it is)
+# refused RC WANT MODE: why the refusal in $tmp/err is not the one wanted ("" if it is)
 refused() {
   local got lines
   got="$(cat "$tmp/err")"; lines="$(wc -l < "$tmp/err")"
-  if [ "$2" -ne 1 ]; then echo "exit $2, not 1 (stderr: $got)"
+  if [ "$1" -ne 1 ]; then echo "exit $1, not 1 (stderr: $got)"
   elif [ "$lines" -ne 1 ]; then echo "$lines lines on stderr, not 1: $got"
-  elif [ "$4" = exact ] && [ "$got" != "$3" ]; then echo "said '$got', not '$3'"
-  elif [ "$4" = prefix ] && [ "${got#"$3"}" = "$got" ]; then echo "said '$got', which does not start '$3'"
+  elif [ "$3" = exact ] && [ "$got" != "$2" ]; then echo "said '$got', not '$2'"
+  elif [ "$3" = prefix ] && [ "${got#"$2"}" = "$got" ]; then echo "said '$got', which does not start '$2'"
   fi
 }
 
@@ -39,7 +39,7 @@ refuse_each() {
       *) verdict "$f" "its first line names no error"; continue ;;
     esac
     "$lab" sim "$@" "$f" --out "$tmp/run" --no-plot > /dev/null 2> "$tmp/err"; rc=$?
-    problem="$(refused "$f" "$rc" "$want" "$mode")"
+    problem="$(refused "$rc" "$want" "$mode")"
     [ -z "$problem" ] && [ -e "$tmp/run" ] && problem="refused, but made the run folder"
     verdict "$f" "$problem"
     rm -rf "$tmp/run"
@@ -53,7 +53,7 @@ cd "$src/tests/corpus/points" || exit 1
 for f in *.csv; do
   want="upwash-lab: $(cat "${f%.csv}.error")"
   "$lab" wake --points "$f" > "$tmp/out" 2> "$tmp/err"; rc=$?
-  problem="$(refused "$f" "$rc" "$want" exact)"
+  problem="$(refused "$rc" "$want" exact)"
   [ -z "$problem" ] && [ -s "$tmp/out" ] && problem="refused, but wrote to stdout: $(head -c 200 "$tmp/out")"
   verdict "$f" "$problem"
 done

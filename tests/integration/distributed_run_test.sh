@@ -216,12 +216,8 @@ print('wall clock restart: %d of 6000 ticks recorded' % len({t for t, _ in seen}
     # The aircraft on the other vendor's build and everything else on this one's, then the reverse:
     # each identical to the in-process run. The other build is build/test-OTHER of the source tree
     # (tests/run builds every vendor before it tests); without it the case is skipped (77).
-    own=$("$launch" --version | awk '/^DDS vendor:/ {print $3}')
-    other=$(grep -v '^#' "$src/common/dds/VENDORS" | grep -vx "$own" | head -1)
-    other_build="$src/build/test-$other"
-    if [ ! -x "$other_build/services/uav/upwash-uav" ]; then
-      echo "SKIPPED: no $other build in $other_build (tests/run builds it before testing)"; exit 77
-    fi
+    source "$src/tests/integration/other_build.sh"
+    other_vendor_build "$launch" "$src"
     scenario 4 lockstep
     launch_run "$tmp/aircraft" --bin-dir-of "uav/*=$other_build"; rc=$?
     check "aircraft on $other, the rest on $own: exit 0" test "$rc" -eq 0

@@ -11,7 +11,7 @@ build="$1"; src="$2"; case_name="$3"; domain="$4"
 source "$src/tests/integration/hosts.sh"
 lab="$build/services/lab/upwash-lab"
 launch="$build/services/launch/upwash-launch"
-tmp="$(mktemp -d)"
+tmp="$(mktemp -d)"; trap 'rm -rf "$tmp"' EXIT
 passed=0; failed=0
 check() {  # check NAME COMMAND...: passes when COMMAND succeeds
   local name="$1"; shift
@@ -24,12 +24,9 @@ case "$case_name" in
   lossy) duration=2; loss=10 ;;
   mixed)
     duration=4; loss=0
-    own=$("$launch" --version | awk '/^DDS vendor:/ {print $3}')
-    other=$(grep -v '^#' "$src/common/dds/VENDORS" | grep -vx "$own" | head -1)
-    launcher[c]="$src/build/test-$other/services/launch/upwash-launch"
-    if [ ! -x "${launcher[c]}" ]; then
-      echo "SKIPPED: no $other build in $src/build/test-$other (tests/run builds it before testing)"; exit 77
-    fi
+    source "$src/tests/integration/other_build.sh"
+    other_vendor_build "$launch" "$src"
+    launcher[c]="$other_build/services/launch/upwash-launch"
     echo "host c on $other, hosts a and b on $own" ;;
   *) echo "hosts_run_test.sh: unknown case $case_name" >&2; exit 2 ;;
 esac

@@ -58,7 +58,8 @@ std::vector<std::uint8_t> serialize_wire(const typename Wire<Msg>::type& wire) {
 }
 
 /// `bytes` deserialised into `wire` by its fastddsgen type support, as a DataReader's take does;
-/// false when Fast DDS refuses them (it throws nothing else it catches itself).
+/// false when it refuses them. The generated code catches only fastcdr's NotEnoughMemoryException;
+/// any other exception of fastcdr (BadParamException on an unknown encapsulation) passes through.
 template <class Msg>
 bool deserialize_wire(std::span<const std::uint8_t> bytes, typename Wire<Msg>::type& wire) {
   typename Wire<Msg>::support support;

@@ -10,11 +10,22 @@
 #include <utility>
 
 namespace upwash::sim {
+namespace {
+
+/// Whether a tally has optima for its metrics: searched at the end, or one given per follower.
+bool has_optima(const config::Scenario& scenario, const TallyOptions& options) {
+  return options.find_optima || options.known_optima.size() == scenario.followers.size();
+}
+
+/// Whether a tally keeps every follower's track: to return it, or for the metrics.
+bool keeps_tracks(const config::Scenario& scenario, const TallyOptions& options) {
+  return options.keep_tracks || has_optima(scenario, options);
+}
+
+}  // namespace
 
 void check_tracks_fit(const config::Scenario& scenario, const TallyOptions& options) {
-  const bool need_tracks = options.keep_tracks || options.find_optima ||
-                           options.known_optima.size() == scenario.followers.size();
-  if (!need_tracks) return;
+  if (!keeps_tracks(scenario, options)) return;
   const double bytes = static_cast<double>(scenario.ticks()) * static_cast<double>(scenario.followers.size()) *
                        static_cast<double>(sizeof(TrackPoint));
   const double physical = static_cast<double>(sysconf(_SC_PHYS_PAGES)) * static_cast<double>(sysconf(_SC_PAGE_SIZE));
@@ -31,8 +42,8 @@ void check_tracks_fit(const config::Scenario& scenario, const TallyOptions& opti
 RunTally::RunTally(const config::Scenario& scenario, const TallyOptions& options)
     : scenario_(scenario),
       keep_tracks_(options.keep_tracks),
-      have_optima_(options.find_optima || options.known_optima.size() == scenario.followers.size()),
-      need_tracks_(keep_tracks_ || have_optima_),
+      have_optima_(has_optima(scenario, options)),
+      need_tracks_(keeps_tracks(scenario, options)),
       find_optima_(options.find_optima && options.known_optima.size() != scenario.followers.size()),
       followers_(scenario.followers.size()),
       results_(scenario.followers.size()) {

@@ -17,9 +17,10 @@ template <class Msg>
 std::vector<std::uint8_t> serialize(const Msg& sample);
 
 /// `bytes` (encapsulation header, then CDR) deserialised as a `Msg` by the vendor's deserialiser
-/// and converted as a reader converts what it takes; nullopt when the vendor refuses them. Bad bytes
-/// never throw: what the vendor's code does with them (crash, assert, throw) is what a fuzzer
-/// looks for. Defined for every message type.
+/// and converted as a reader converts what it takes; nullopt when the vendor refuses them. Adds no
+/// check or catch of its own: whatever the vendor's code does with bad bytes (refuse, crash,
+/// assert, throw) is what the caller sees, which is what a fuzzer looks for. Defined for every
+/// message type.
 template <class Msg>
 std::optional<Msg> deserialize(std::span<const std::uint8_t> bytes);
 

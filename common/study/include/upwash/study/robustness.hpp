@@ -1,5 +1,5 @@
-// The robustness study (docs/RESULTS.md, "Robustness"): every registered controller under every condition outside the
-// paper's ideal (drag noise, a real autopilot, a manoeuvring leader), over Monte Carlo starts.
+// The robustness study (docs/RESULTS.md, "Robustness"): every registered controller under every
+// condition outside the paper's ideal (drag noise, a real autopilot, a manoeuvring leader), over Monte Carlo starts.
 //
 // Conditions (default_conditions(); each one a change of the base scenario's single follower and
 // its leader, so any scenario option can be studied the same way):
