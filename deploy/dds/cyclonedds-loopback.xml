@@ -10,7 +10,10 @@
   What it does:
     - the loopback interface only, and no multicast at all: discovery is
       unicast to the well-known ports of 127.0.0.1, so it needs no multicast
-      route and sends nothing on other interfaces;
+      route and sends nothing on other interfaces. Keep AllowMulticast false
+      (or spdp): Fast DDS 2.9.1 processes abort when several Cyclone readers
+      of their topics announce a multicast locator, and upwash-launch refuses
+      a mixed-vendor run without it (docs/DDS-NOTES.md, "Foreign participants");
     - participant indices chosen automatically up to 119: with unicast
       discovery each process needs an index, and Cyclone's default maximum of
       9 allows only about 10 processes per host and domain. 119 keeps every

@@ -78,6 +78,61 @@ void start(ChildProcess& child, const std::filesystem::path& log, int pipe_write
   child.pid = pid;
 }
 
+/// The DDS vendor `exe` was built with: the word after "DDS vendor:" in its --version; "" when
+/// it names none.
+std::string program_vendor(const std::string& exe) {
+  int out[2];
+  if (pipe(out) != 0) return "";
+  const pid_t pid = fork();
+  if (pid < 0) {
+    close(out[0]);
+    close(out[1]);
+    return "";
+  }
+  if (pid == 0) {
+    dup2(out[1], STDOUT_FILENO);
+    const int devnull = open("/dev/null", O_RDWR);
+    if (devnull >= 0) {
+      dup2(devnull, STDIN_FILENO);
+      dup2(devnull, STDERR_FILENO);
+    }
+    close(out[0]);
+    close(out[1]);
+    execl(exe.c_str(), exe.c_str(), "--version", static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  close(out[1]);
+  std::string text;
+  char buffer[512];
+  for (ssize_t n; (n = read(out[0], buffer, sizeof buffer)) > 0;) text.append(buffer, static_cast<std::size_t>(n));
+  close(out[0]);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  const std::string key = "DDS vendor:";
+  const std::size_t at = text.find(key);
+  if (at == std::string::npos) return "";
+  const std::size_t begin = text.find_first_not_of(' ', at + key.size());
+  const std::size_t end = text.find_first_of(" \n", begin);
+  return begin == std::string::npos ? "" : text.substr(begin, end - begin);
+}
+
+/// Refuses a run whose processes come from both vendors' builds when a Cyclone DDS participant of
+/// it could announce multicast locators (mixed_vendor_refusal): Fast DDS 2.9.1 processes abort
+/// next to them. Only the programs of --bin-dir / --bin-dir-of are asked for their vendor.
+void check_vendors(const std::vector<ChildProcess>& children, const LaunchOptions& o) {
+  if (o.bin_dir.empty() && o.bin_dir_of.empty()) return;
+  std::set<std::string> vendors;
+  std::map<std::string, std::string> asked;
+  for (const ChildProcess& c : children) {
+    auto [it, fresh] = asked.try_emplace(c.argv[0]);
+    if (fresh) it->second = program_vendor(c.argv[0]);
+    if (!it->second.empty()) vendors.insert(it->second);
+  }
+  if (vendors.size() < 2) return;
+  if (const std::string refusal = mixed_vendor_refusal(o.profile); !refusal.empty())
+    throw std::invalid_argument(refusal);
+}
+
 /// Collects the exit status of `child` if it has ended.
 bool reap(ChildProcess& child, bool block) {
   if (child.pid <= 0 || child.finished) return child.finished;
@@ -625,6 +680,7 @@ int run_launch(const LaunchOptions& given) {
     select_dds_profile(o.profile, program::data_dir());
   }
   check_plan(children, o);
+  if (!deployment) check_vendors(children, o);  // a deployment's profiles are written above, multicast-free
   std::fprintf(stderr, "[launch] %s: %zu processes (%d wake shards)%s on DDS domain %d (%s), run %s, run folder %s\n",
                sc.name.c_str(), children.size(), shard_count(sc, o),
                deployment ? (" on host " + o.host).c_str() : "", o.domain_id,

@@ -29,7 +29,9 @@ int main(int argc, char** argv) {
   app.add_option("--bin-dir", o.bin_dir, "folder holding the upwash-* programs to start (default: this program's)");
   app.add_option("--profile", o.profile,
                  "vendor XML profile for every process (default: the vendor's variable if set, else "
-                 "PREFIX/share/upwash/dds/<vendor>-loopback.xml; 'none': vendor defaults)");
+                 "PREFIX/share/upwash/dds/<vendor>-loopback.xml; 'none': vendor defaults). A run with programs of both "
+                 "vendors (--bin-dir-of) is refused under 'none' or a Cyclone DDS configuration that allows multicast "
+                 "(docs/DDS-NOTES.md, \"Foreign participants\")");
   app.add_option("--timeout", o.timeout_s, "give up after this many seconds (default: from the scenario)");
   app.add_flag("--reverse-order", o.reverse_order, "start the processes in reverse order (tests)");
   app.add_option("--late", late, "NAME=SECONDS: start that process late, e.g. uav/follower1=1.5 (tests)");

@@ -3,8 +3,13 @@
 #include "upwash/dds/participant.hpp"
 #include "upwash/program/paths.hpp"
 
+#include <algorithm>
+#include <cctype>
 #include <cstdlib>
 #include <fstream>
+#include <iterator>
+#include <optional>
+#include <regex>
 #include <stdexcept>
 
 namespace upwash::launch {
@@ -24,6 +29,8 @@ std::filesystem::path shipped_profile(const std::filesystem::path& data_folder, 
 // milliseconds. Measured: docs/PROTOCOL.md, "Several hosts".
 constexpr int kHeartbeatMs = 5;
 
+// AllowMulticast false also keeps the Fast DDS processes of a mixed run alive: Fast DDS 2.9.1
+// aborts when several Cyclone readers of its topics share a multicast locator (cyclone_multicast_problem).
 std::string cyclone_hosts_xml(const HostNetwork& n) {
   std::string peers;
   for (const std::string& p : n.peers) peers += "        <Peer address=\"" + p + "\"/>\n";
@@ -100,6 +107,45 @@ std::string fastdds_hosts_xml(const HostNetwork& n) {
          "</dds>\n";
 }
 
+/// The texts of a CYCLONEDDS_URI value in Cyclone's order (ddsi_config.c, 0.10): an item that
+/// starts with '<' is XML up to its end (it may hold commas; taken here up to a comma right after a
+/// '>'), any other one the path of a file, "file://" optional, up to the next comma.
+std::optional<std::vector<std::string>> cyclone_config_texts(std::string_view uri, std::string& unreadable) {
+  std::vector<std::string> texts;
+  std::size_t i = 0;
+  auto skip = [&] {
+    while (i < uri.size() && (std::isspace(static_cast<unsigned char>(uri[i])) != 0 || uri[i] == ',')) ++i;
+  };
+  for (skip(); i < uri.size(); skip()) {
+    std::size_t end = i;
+    if (uri[i] == '<') {
+      end = uri.size();
+      for (std::size_t gt = uri.find('>', i); gt != std::string_view::npos; gt = uri.find('>', gt + 1)) {
+        std::size_t j = gt + 1;
+        while (j < uri.size() && std::isspace(static_cast<unsigned char>(uri[j])) != 0) ++j;
+        if (j == uri.size() || uri[j] == ',') {
+          end = j;
+          break;
+        }
+      }
+      texts.emplace_back(uri.substr(i, end - i));
+    } else {
+      end = std::min(uri.find(',', i), uri.size());
+      std::string path(uri.substr(i, end - i));
+      while (!path.empty() && std::isspace(static_cast<unsigned char>(path.back())) != 0) path.pop_back();
+      std::ifstream in(path);
+      if (!in && path.rfind("file://", 0) == 0) in.open(path.substr(7));
+      if (!in) {
+        unreadable = path;
+        return std::nullopt;
+      }
+      texts.emplace_back(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+    }
+    i = end;
+  }
+  return texts;
+}
+
 void write_text(const std::filesystem::path& path, const std::string& text) {
   std::ofstream out(path);
   out << text;
@@ -128,6 +174,51 @@ void select_dds_profile(const std::string& profile, const std::filesystem::path&
     if (std::getenv(other_variable.c_str()) == nullptr && std::filesystem::exists(shipped))
       setenv(other_variable.c_str(), other.value(shipped.string()).c_str(), 1);
   }
+}
+
+std::string cyclone_multicast_problem(std::string_view uri) {
+  std::string unreadable;
+  const std::optional<std::vector<std::string>> texts = cyclone_config_texts(uri, unreadable);
+  if (!texts) return "cannot read its file " + unreadable;
+  // Element names are case-insensitive in Cyclone's configuration; an inline fragment may close
+  // an element with "</>".
+  static const std::regex element(R"(<\s*AllowMulticast\s*>([^<]*)<\s*/\s*(AllowMulticast\s*)?>)", std::regex::icase);
+  std::optional<std::string> value;
+  for (const std::string& text : *texts)
+    for (auto it = std::sregex_iterator(text.begin(), text.end(), element); it != std::sregex_iterator(); ++it)
+      value = (*it)[1].str();
+  if (!value) return "it does not set General/AllowMulticast (Cyclone's default allows multicast)";
+  // A set of words: false, spdp, asm, ssm, true, or default.
+  std::string words;
+  for (char c : *value) words += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  std::size_t start = 0;
+  while (start <= words.size()) {
+    const std::size_t comma = std::min(words.find(',', start), words.size());
+    std::string word = words.substr(start, comma - start);
+    word.erase(0, word.find_first_not_of(" \t\r\n"));
+    word.erase(word.find_last_not_of(" \t\r\n") + 1);
+    if (word != "false" && word != "spdp") return "it sets General/AllowMulticast to '" + *value + "'";
+    start = comma + 1;
+  }
+  return "";
+}
+
+std::string mixed_vendor_refusal(const std::string& profile) {
+  const std::string why =
+      ": Fast DDS 2.9.1 processes abort (OutputTrafficManager assertion) when readers of several Cyclone DDS "
+      "participants announce a multicast locator (docs/DDS-NOTES.md, \"Foreign participants\"); use the shipped "
+      "profiles (no --profile) or a Cyclone DDS configuration with General/AllowMulticast false";
+  if (profile == "none") return "--profile none (the vendors' defaults) cannot run processes of both DDS vendors" + why;
+  for (const dds::VendorProfile& v : dds::vendor_profiles()) {
+    if (v.vendor != "cyclonedds") continue;
+    const std::string variable(v.variable);
+    const char* value = std::getenv(variable.c_str());
+    if (value == nullptr || *value == '\0')
+      return variable + " is unset, so the Cyclone DDS processes would announce multicast locators" + why;
+    const std::string problem = cyclone_multicast_problem(value);
+    if (!problem.empty()) return variable + "=" + value + ": " + problem + why;
+  }
+  return "";
 }
 
 std::vector<std::filesystem::path> select_hosts_profiles(const HostNetwork& network, const std::filesystem::path& dir) {

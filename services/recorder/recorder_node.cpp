@@ -5,8 +5,8 @@
 #include <functional>
 #include <thread>
 #include <utility>
-#include <cmath>
 #include <cerrno>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <fcntl.h>
@@ -37,9 +37,15 @@ constexpr std::uint64_t kLockstepRing = dds::kPerTickHistoryDepth;
 /// Wall clock: nothing waits for us, so we may fall behind while writing; hold a second at 1 kHz.
 constexpr std::uint64_t kWallRing = 1024;
 /// Wall clock: a tick still incomplete when every aircraft has published a Pose this many ticks
-/// later is written as it is (a tick whose reply came late has no sample, and never will).
+/// later, plus twice recovery.max_age_s (a follower measures a reply up to that late, and its
+/// ESC's command comes after), is written as it is (a tick without a sample never gets one).
 constexpr std::uint64_t kWallStaleTicks = 32;
-static_assert(kWallStaleTicks < kWallRing);
+static_assert(kWallStaleTicks + 2 * config::kMaxAgeTicks + 2 < kWallRing);
+
+/// The stale window of a wall-clock run, in ticks (kWallStaleTicks).
+std::uint64_t wall_stale_ticks(const config::Scenario& sc) {
+  return kWallStaleTicks + 2 * static_cast<std::uint64_t>(std::ceil(sc.recovery.max_age_s / sc.dt_s));
+}
 
 /// Runs one job at a time on its own thread: the summary so far, whose optimum search (some 30 ms
 /// with 3 aircraft) would otherwise hold up the step and with it the clock.
@@ -166,6 +172,7 @@ class RecorderNode {
         dir_(dir),
         ticks_total_(sc_.ticks()),
         wall_(sc_.clock == config::ClockMode::Wall),
+        stale_ticks_(wall_stale_ticks(sc_)),
         index_(sc_),
         writer_(writer),
         tally_(sc_, {}),
@@ -389,10 +396,10 @@ class RecorderNode {
     return std::all_of(infos_held_.begin(), infos_held_.end(), [](const auto& info) { return info.has_value(); });
   }
 
-  /// Wall clock: every aircraft has gone kWallStaleTicks past `tick`, so what is missing is lost.
+  /// Wall clock: every aircraft has gone stale_ticks_ past `tick`, so what is missing is lost.
   bool stale(std::uint64_t tick) const {
     for (std::uint64_t newest : pose_newest_)
-      if (newest == kNoTick || newest < tick + kWallStaleTicks) return false;
+      if (newest == kNoTick || newest < tick + stale_ticks_) return false;
     return true;
   }
 
@@ -541,6 +548,7 @@ class RecorderNode {
   std::filesystem::path dir_;
   std::uint64_t ticks_total_;
   bool wall_;
+  std::uint64_t stale_ticks_;  ///< wall clock: wall_stale_ticks
   service::AircraftIndex index_;
   sim::RunFolderWriter& writer_;
   sim::RunTally tally_;

@@ -43,6 +43,7 @@ struct FollowerRecord {
   double ahead_x_m, ahead_y_m, ahead_z_m, ahead_yaw_rad, ahead_vx_mps, ahead_vy_mps, ahead_vz_mps;
   std::uint8_t requested;  ///< it asked for its drag (every lockstep tick; not a wall-clock skip)
   std::uint8_t measured;   ///< the reply came in time and it measured
+  std::uint8_t late;       ///< wall clock: not a tick flown but the measurement of an earlier one's reply
   double delta_cd;         ///< the reply's dCD it measured
   double delta_cl;         ///< and its dCL (for the sample republished on a resume)
 };
@@ -217,7 +218,7 @@ class FollowedIntake {
       if (p.tick >= ticks_) return rt_.invalid().drop(Invalid::future_tick, dds::Topic::Pose, detail);
       Slot& s = ring_[p.tick % kRing];
       if (s.tick != kNone && p.tick <= s.tick) return;  // a repeat or one overtaken (wall clock)
-      s = {p.tick, {{{p.x_m, p.y_m, p.z_m}, p.yaw_rad}, {p.vx_mps, p.vy_mps, p.vz_mps}}};
+      s = {p.tick, {service::from_message(p), service::velocity_from_message(p)}};
     });
   }
   /// Whether Pose(tick) is held.
@@ -302,9 +303,15 @@ class FollowerNode {
       publish_status(0);
     }
     rt.run([this] { return step(); }, [this] { return deadline(); });
-    if (late_ticks_ > 0)
-      std::fprintf(stderr, "%s: %llu ticks without a drag reply in time or skipped to catch up (no sample)\n",
-                   rt.who().c_str(), static_cast<unsigned long long>(late_ticks_));
+    if (wall_)
+      std::fprintf(stderr,
+                   "%s: %llu of %llu ticks measured (reply age p50 %llu, p99 %llu ticks); %llu replies and %llu "
+                   "commands older than max_age_s dropped; %llu ticks skipped to catch up\n",
+                   rt.who().c_str(), static_cast<unsigned long long>(measured_), static_cast<unsigned long long>(next_),
+                   static_cast<unsigned long long>(reply_age_quantile(0.5)),
+                   static_cast<unsigned long long>(reply_age_quantile(0.99)),
+                   static_cast<unsigned long long>(late_replies_), static_cast<unsigned long long>(stale_commands_),
+                   static_cast<unsigned long long>(skipped_));
     return rt.exit_code();
   }
 
@@ -316,10 +323,14 @@ class FollowerNode {
     take_commands();
     take_replies();
     const auto now = SteadyClock::now();
-    if (awaiting_reply_) on_reply_timer(now);
-    // Wall clock: more than one tick behind, fly through the missed ones and ask only at the newest.
-    if (wall_ && !awaiting_reply_)
-      while (next_ + 1 < link_.ticks().released()) skip_tick(next_);
+    if (awaiting_reply_ && now >= resend_at_) {  // lockstep: the request or its reply was lost
+      requests_.write(request_);
+      resend_at_ = now + kRequestResend;
+    }
+    // Wall clock: behind the clock, fly through the ticks whose reply would come too old to be
+    // measured (max_age_s), without asking; ask at the others, as their replies are still used.
+    if (wall_)
+      while (next_ + 1 < link_.ticks().released() && too_old(next_)) skip_tick(next_);
     while (!awaiting_reply_ && can_begin(next_)) begin_tick(next_, now);
     return true;
   }
@@ -331,6 +342,11 @@ class FollowerNode {
   /// publishes again, the same bits, and the readers drop the repeats.
   void resume() {
     for (const FollowerRecord& r : journal_.replay()) {
+      if (r.late) {  // wall clock: a reply measured after its tick
+        const double cost = aircraft_->measure(r.delta_cd);
+        if (Republished& out = recent_[r.tick % recent_.size()]; out.record.tick == r.tick) out.add_measurement(r, cost);
+        continue;
+      }
       if (r.tick >= 1) {
         const flight::AircraftState ahead{{{r.ahead_x_m, r.ahead_y_m, r.ahead_z_m}, r.ahead_yaw_rad},
                                           {r.ahead_vx_mps, r.ahead_vy_mps, r.ahead_vz_mps}};
@@ -408,8 +424,7 @@ class FollowerNode {
   }
 
   SteadyClock::time_point deadline() const {
-    if (!awaiting_reply_) return SteadyClock::time_point::max();
-    return wall_ ? reply_deadline_ : resend_at_;
+    return awaiting_reply_ ? resend_at_ : SteadyClock::time_point::max();  // lockstep only
   }
 
   bool can_begin(std::uint64_t k) const {
@@ -433,6 +448,9 @@ class FollowerNode {
         invalid.drop(Invalid::future_tick, dds::Topic::EscCommand, detail);
       } else if (wall_ ? c.tick <= latest_command_tick_ : (c.tick == 0 || c.tick < next_ || command_for_next_)) {
         invalid.drop(Invalid::past_tick, dds::Topic::EscCommand, detail);
+      } else if (wall_ && too_old(c.tick - 1)) {  // it answers the sample of tick c.tick - 1
+        ++stale_commands_;
+        invalid.drop(Invalid::late, dds::Topic::EscCommand, detail);
       } else if (wall_) {
         latest_command_m_ = service::from_message(c);  // hold-last: the newest command wins
         latest_command_tick_ = c.tick;
@@ -456,6 +474,8 @@ class FollowerNode {
         invalid.drop(Invalid::unsolicited, dds::Topic::DragReply, detail);
       } else if (!service::finite(r)) {
         invalid.drop(Invalid::non_finite, dds::Topic::DragReply, detail);
+      } else if (wall_) {
+        take_wall_reply(r, detail);
       } else if (awaiting_reply_ && r.request_id == request_.request_id) {
         if (r.tick != request_.tick) {
           invalid.drop(Invalid::mismatch, dds::Topic::DragReply, detail);
@@ -465,27 +485,70 @@ class FollowerNode {
           finish_tick(r);
         }
       } else if (r.request_id >= 1 && r.request_id < next_request_id_) {
-        // One we sent: in lockstep an answer to a resend (already used); in wall-clock runs one
-        // that came after we gave up on it.
-        if (wall_) invalid.drop(Invalid::late, dds::Topic::DragReply, detail);
+        // One we sent: an answer to a resend (already used).
       } else {
         invalid.drop(Invalid::unsolicited, dds::Topic::DragReply, detail);
       }
     });
   }
 
-  void on_reply_timer(SteadyClock::time_point now) {
-    if (wall_) {
-      if (now < reply_deadline_) return;
-      // Too late for this tick: no sample, so the ESC issues no command and we hold the last one.
-      ++late_ticks_;
-      awaiting_reply_ = false;
-      journal_tick(true, false, 0.0);
-      link_.runtime().progress().set(current_ + 1);
-    } else if (now >= resend_at_) {
-      requests_.write(request_);
-      resend_at_ = now + kRequestResend;
+  /// Wall clock: true when data belonging to tick `tick` is older than recovery.max_age_s now
+  /// (now: the newest tick the clock has released to us).
+  bool too_old(std::uint64_t tick) const {
+    const std::uint64_t now = now_tick();
+    return tick < now && static_cast<double>(now - tick) * sc_.dt_s > sc_.recovery.max_age_s;
+  }
+  /// Wall clock: the newest tick the clock has released to us.
+  std::uint64_t now_tick() const {
+    const std::uint64_t released = link_.ticks().released();
+    return std::max(current_, released > 0 ? released - 1 : 0);
+  }
+  /// Wall clock: the age in ticks below which `fraction` of the measured replies came.
+  std::uint64_t reply_age_quantile(double fraction) const {
+    std::uint64_t seen = 0;
+    for (std::size_t age = 0; age < reply_age_ticks_.size(); ++age)
+      if (seen += reply_age_ticks_[age]; seen > 0 && static_cast<double>(seen) >= static_cast<double>(measured_) * fraction)
+        return age;
+    return 0;
+  }
+
+  /// Wall clock: a reply to any request still outstanding (docs/PROTOCOL.md, "Late data"): the
+  /// follower flies on without waiting, and measures a reply when it comes, at the tick it
+  /// answers (the offset flown then, its own noise sample), unless it is older than max_age_s.
+  template <class Detail>
+  void take_wall_reply(const dds::DragReply& r, const Detail& detail) {
+    service::InvalidData& invalid = link_.runtime().invalid();
+    Outstanding& o = outstanding_[r.tick % outstanding_.size()];
+    if (o.tick != r.tick || o.request_id != r.request_id) {
+      // Ours but no longer outstanding: more than the window late, or from before a restart.
+      if (r.request_id >= 1 && r.request_id < next_request_id_) return invalid.drop(Invalid::late, dds::Topic::DragReply, detail);
+      return invalid.drop(Invalid::unsolicited, dds::Topic::DragReply, detail);
     }
+    if (o.answered) return;  // a repeat (the shard answers a repeated request again)
+    o.answered = true;
+    if (r.status != dds::drag_status::ok && r.status != dds::drag_status::no_aircraft_ahead)
+      return invalid.drop(Invalid::refused, dds::Topic::DragReply, detail);
+    if (too_old(r.tick)) {
+      ++late_replies_;
+      return invalid.drop(Invalid::late, dds::Topic::DragReply, detail);
+    }
+    ++reply_age_ticks_[std::min<std::uint64_t>(now_tick() - std::min(now_tick(), r.tick), config::kMaxAgeTicks)];
+    const aero::InducedCoefficients truth = service::from_message(r);
+    const double cost = aircraft_->measure(truth.delta_cd);  // this follower's noise stream, sample by sample
+    FollowerRecord late{};
+    late.tick = r.tick;
+    late.measured = 1;
+    late.late = 1;
+    late.delta_cd = truth.delta_cd;
+    late.delta_cl = truth.delta_cl;
+    journal_.append(late);  // first: republished on a restart
+    sample_.tick = r.tick;
+    sample_.t_s = static_cast<double>(r.tick) * sc_.dt_s;
+    service::to_message(o.relative_m, cost, truth, sample_);
+    samples_.write(sample_);
+    if (Republished& out = recent_[r.tick % recent_.size()]; out.record.tick == r.tick) out.add_measurement(late, cost);
+    reply_at_s_ = std::max(reply_at_s_, sample_.t_s);
+    ++measured_;
   }
 
   /// Wall clock, behind: tick k without a drag request (no sample; we hold the last command).
@@ -494,7 +557,7 @@ class FollowerNode {
     current_ = k;
     next_ = k + 1;
     journal_tick(false, false, 0.0);
-    ++late_ticks_;
+    ++skipped_;
     link_.runtime().progress().set(k + 1);
   }
 
@@ -505,12 +568,17 @@ class FollowerNode {
     request_.request_id = next_request_id_++;
     service::to_message(pose, request_);
     requests_.write(request_);
-    awaiting_reply_ = true;
     current_ = k;
     next_ = k + 1;
+    if (wall_) {  // flies on; the reply is measured whenever it comes (take_wall_reply)
+      outstanding_[k % outstanding_.size()] = {k, request_.request_id, relative_m_, false};
+      journal_tick(true, false, 0.0);
+      recent_[k % recent_.size()] = {flown_, aircraft_->state(), relative_m_, 0.0};
+      link_.runtime().progress().set(k + 1);
+      return;
+    }
+    awaiting_reply_ = true;
     resend_at_ = now + kRequestResend;
-    reply_deadline_ =
-        now + std::chrono::duration_cast<SteadyClock::duration>(std::chrono::duration<double>(sc_.dt_s / 2));
   }
 
   /// Steps the aircraft to tick k with the command it holds, relative to the newest Pose of the
@@ -564,7 +632,6 @@ class FollowerNode {
     journal_tick(true, true, truth.delta_cd, truth.delta_cl);  // first: republished on a restart
     samples_.write(sample_);
     recent_[current_ % recent_.size()] = {flown_, aircraft_->state(), relative_m_, cost};
-    reply_at_s_ = sample_.t_s;
     awaiting_reply_ = false;
     link_.runtime().progress().set(current_ + 1);
   }
@@ -593,6 +660,13 @@ class FollowerNode {
     flight::AircraftState state;
     Eigen::Vector3d relative_m;
     double cost;
+    /// Wall clock: the measurement `m` (a late record) and its cost, which came after the tick.
+    void add_measurement(const FollowerRecord& m, double measured_cost) {
+      record.measured = 1;
+      record.delta_cd = m.delta_cd;
+      record.delta_cl = m.delta_cl;
+      cost = measured_cost;
+    }
   };
   std::array<Republished, dds::kTickHistoryDepth> recent_{};  ///< the last measured ticks, by tick
 
@@ -607,8 +681,20 @@ class FollowerNode {
   dds::DragSample sample_;
   Eigen::Vector3d relative_m_ = Eigen::Vector3d::Zero();
   SteadyClock::time_point resend_at_{};
-  SteadyClock::time_point reply_deadline_{};
-  std::uint64_t late_ticks_ = 0;
+  /// Wall clock: a request not yet answered, by tick modulo the window (kMaxAgeTicks + 1 ticks,
+  /// the most recovery.max_age_s may span).
+  struct Outstanding {
+    std::uint64_t tick = ~std::uint64_t{0};
+    std::uint64_t request_id = 0;
+    Eigen::Vector3d relative_m = Eigen::Vector3d::Zero();  ///< the offset flown at that tick
+    bool answered = false;
+  };
+  std::vector<Outstanding> outstanding_ = std::vector<Outstanding>(config::kMaxAgeTicks + 1);
+  std::uint64_t measured_ = 0;         ///< wall clock: ticks measured
+  std::vector<std::uint64_t> reply_age_ticks_ = std::vector<std::uint64_t>(config::kMaxAgeTicks + 1);  ///< by age
+  std::uint64_t late_replies_ = 0;     ///< wall clock: replies older than max_age_s on arrival
+  std::uint64_t stale_commands_ = 0;   ///< wall clock: commands older than max_age_s on arrival
+  std::uint64_t skipped_ = 0;          ///< wall clock: ticks flown through without a request
 };
 
 }  // namespace

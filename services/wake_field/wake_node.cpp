@@ -10,6 +10,7 @@
 
 #include "upwash/aero/formation_wake.hpp"
 #include "upwash/dds/dds.hpp"
+#include "upwash/flight/follower.hpp"
 #include "upwash/service/checks.hpp"
 #include "upwash/service/journal.hpp"
 #include "upwash/service/names.hpp"
@@ -112,6 +113,10 @@ class WakeNode {
       rt_.progress().set(lowest_open_tick());  // not in the clock's barrier: carried by the repeats
       return true;
     });
+    if (wall_)
+      std::fprintf(stderr, "%s: %llu answers, %llu of them with another aircraft dead-reckoned from an older Pose\n",
+                   rt_.who().c_str(), static_cast<unsigned long long>(answers_),
+                   static_cast<unsigned long long>(predicted_));
     return rt_.exit_code();
   }
 
@@ -132,6 +137,7 @@ class WakeNode {
   struct PoseSlot {
     std::uint64_t tick = kNoTick;
     aero::AircraftPose pose;
+    Eigen::Vector3d velocity_mps = Eigen::Vector3d::Zero();  ///< for dead reckoning (wall clock)
   };
 
   /// The last kTickHistoryDepth answers to each follower, again.
@@ -202,11 +208,13 @@ class WakeNode {
     const std::uint64_t low = lowest_open_tick();
     PoseSlot& s = slot(p.tick, static_cast<std::size_t>(m));
     PoseSlot& newest = newest_[static_cast<std::size_t>(m)];
-    if (newest.tick == kNoTick || p.tick > newest.tick) newest = {p.tick, service::from_message(p)};
+    if (newest.tick == kNoTick || p.tick > newest.tick)
+      newest = {p.tick, service::from_message(p), service::velocity_from_message(p)};
     if (wall_) {
-      // Wall clock: followers skip ticks when behind; a pose of a tick they skipped, or too far
-      // ahead of the one they are at, is simply not needed.
-      if (p.tick < low || p.tick >= low + kPoseRing) return;
+      // Wall clock: followers skip ticks when behind, and a follower's request may come before or
+      // after the poses of its tick, so the ring follows each aircraft's newest pose (not the
+      // lowest open tick: a follower that fell behind must not push everyone's poses out).
+      if (p.tick + kPoseRing <= newest.tick || (s.tick != kNoTick && s.tick >= p.tick)) return;
     } else {
       if (p.tick < low) return rt_.invalid().drop(Invalid::past_tick, dds::Topic::Pose, detail);
       if (p.tick >= low + kPoseRing) return rt_.invalid().drop(Invalid::future_tick, dds::Topic::Pose, detail);
@@ -215,6 +223,21 @@ class WakeNode {
     }
     s.tick = p.tick;
     s.pose = service::from_message(p);
+  }
+
+  /// Wall clock: aircraft m's pose at tick k when Pose(k) is not here (yet): dead-reckoned from its
+  /// newest Pose of a tick before k, at most recovery.max_age_s old (then `predicted` is set); else,
+  /// if it is clearly not ahead of the asker, its newest pose (left out of the sum either way).
+  std::optional<aero::AircraftPose> wall_pose(std::size_t m, std::uint64_t k, const aero::AircraftPose& asker,
+                                              bool& predicted) const {
+    const PoseSlot& newest = newest_[m];
+    if (newest.tick == kNoTick) return std::nullopt;
+    if (newest.tick < k && static_cast<double>(k - newest.tick) * sc_.dt_s <= sc_.recovery.max_age_s) {
+      predicted = true;
+      return flight::predict_pose({newest.pose, newest.velocity_mps}, newest.tick, k, sc_.dt_s);
+    }
+    if (clearly_not_ahead(newest.pose, asker)) return newest.pose;
+    return std::nullopt;
   }
 
   void on_request(const dds::DragRequest& r) {
@@ -246,15 +269,19 @@ class WakeNode {
   void try_answer(Served& sv) {
     const std::uint64_t k = sv.request.tick;
     const aero::AircraftPose asker = service::from_message(sv.request);
+    bool predicted = false;
     for (std::size_t m = 0; m < members_.size(); ++m) {
       if (m == sv.member) continue;  // at the pose it asks about (its Pose(k) says the same)
-      // Pose(k) of every aircraft first: an answer from an older pose of an aircraft ahead (the
+      // Pose(k) of every aircraft: an answer from an older pose of an aircraft ahead as it is (the
       // leader 15 cm back at 1 kHz) puts noise into the cost that the ESC's gradient estimate
-      // cannot tell from its dither (measured: it stops converging); better no sample than that.
+      // cannot tell from its dither (measured: it stops converging). In wall-clock runs, where a
+      // link's delay may hold Pose(k) back, it is dead-reckoned instead (wall_pose): along its
+      // velocity the position is off by half the acceleration times the age squared (the
+      // meandering leader: under 0.1 mm at 25 ms), not 15 cm per tick.
       if (slot(k, m).tick == k) {
         members_[m].pose = slot(k, m).pose;
-      } else if (wall_ && newest_[m].tick != kNoTick && clearly_not_ahead(newest_[m].pose, asker)) {
-        members_[m].pose = newest_[m].pose;  // wall clock: excluded from the sum either way
+      } else if (const auto pose = wall_ ? wall_pose(m, k, asker, predicted) : std::nullopt) {
+        members_[m].pose = *pose;
       } else {
         return;
       }
@@ -277,6 +304,8 @@ class WakeNode {
     sv.writer.write(sv.reply);
     sv.next_tick = k + 1;
     sv.pending = false;
+    ++answers_;
+    predicted_ += predicted ? 1 : 0;
   }
 
   const config::Scenario& sc_;
@@ -291,6 +320,8 @@ class WakeNode {
   std::vector<int> served_of_follower_;  ///< follower index -> index in served_, or -1
   std::vector<PoseSlot> ring_;           ///< kPoseRing ticks x aircraft
   std::vector<PoseSlot> newest_;         ///< per aircraft, its newest pose (wall clock)
+  std::uint64_t answers_ = 0;            ///< answers given by this process
+  std::uint64_t predicted_ = 0;          ///< wall clock: of them, those with a dead-reckoned pose
   std::vector<aero::FormationMember> members_;
   service::JournalOf<AnswerRecord> journal_;
 };

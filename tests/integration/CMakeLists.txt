@@ -19,15 +19,13 @@ if(UPWASH_BUILD_DDS)
     add_test(NAME distributed_${case}
              COMMAND ${PROJECT_SOURCE_DIR}/tests/netns-run ${CMAKE_CURRENT_SOURCE_DIR}/distributed_run_test.sh
                      ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR} ${case} ${domain})
-    # fail-safe is a 28 s wall-clock run of 9 processes at 1 kHz: on Fast DDS on the 2-core project
-    # machine 25-35 % of its ticks get no reply within dt/2 (both profiles, SHM or not), and the
-    # followers converge too slowly for its timeline; it runs on the default vendor only (not `dds`).
+    # fail-safe and wall-clock are wall-clock runs of 8-9 processes at 1 kHz: on Fast DDS 2.9 on the
+    # 2-core project machine the wake shard gets the Poses and requests 10-25 ms late (2026-12-20,
+    # 4 s runs: 100-200 of 4,000 ticks measured over UDP, 2,100-2,400 with SHM; Cyclone 4,000 of
+    # 4,000; docs/PROTOCOL.md "Late data"), and the followers do not converge. Not a regression of
+    # upwash: a build of 2026-12-18 (afa1501) misses as many on this machine. So they run on the
+    # default vendor only (not `dds`) until Fast DDS keeps up here.
     set(labels "dds;integration")
-    # wall-clock: OPEN REGRESSION, found at the end of session 6 (2026-12-19). On Fast DDS the
-    # followers of this 1 kHz run now get almost no drag reply within dt/2 (5,969 of 6,000 ticks),
-    # in CI too; it passed there before this round. Not bisected yet: the suspects are the Fast DDS
-    # participant listener and user data (identity), and the merged robustness work. Cyclone passes.
-    # Until it is found, it runs on the default vendor only. Do not leave it so.
     if(case STREQUAL "fail-safe" OR case STREQUAL "wall-clock")
       set(labels "integration")
     endif()
@@ -50,6 +48,8 @@ if(UPWASH_BUILD_DDS)
   # One run across three test hosts (network namespaces), clean and with lossy links.
   # mixed: host c on the other vendor's build; run once, from the default vendor's build (not `dds`:
   # from the other build it would be the same pair of vendors again).
+  # Not here: hosts_run_test.sh's `wall` case (1 kHz over lossy, delayed links), which does not
+  # converge on the 2-core project machine yet (README, Reliability); run it by hand.
   foreach(case lockstep lossy mixed)
     math(EXPR domain "${domain} + 1")
     add_test(NAME hosts_${case}
@@ -62,6 +62,15 @@ if(UPWASH_BUILD_DDS)
     set_tests_properties(hosts_${case} PROPERTIES LABELS "${labels}" TIMEOUT 300 RUN_SERIAL TRUE
                                                   SKIP_RETURN_CODE 77)
   endforeach()
+  # Link delay between two test hosts through upwash-test-delay (tests/tools; NFQUEUE, no netem
+  # here): UDP round trips without and with 5 +- 2 ms, its stop, and delay plus loss. Not `dds`:
+  # no DDS in it, so once, from the default vendor's build.
+  if(TARGET upwash-test-delay)
+    add_test(NAME hosts_delay-shim
+             COMMAND ${PROJECT_SOURCE_DIR}/tests/netns-run ${CMAKE_CURRENT_SOURCE_DIR}/delay_test.sh
+                     $<TARGET_FILE:upwash-test-delay> ${PROJECT_SOURCE_DIR})
+    set_tests_properties(hosts_delay-shim PROPERTIES LABELS "integration" TIMEOUT 60 RUN_SERIAL TRUE)
+  endif()
   # The systemd units' start script and flags (deploy/systemd).
   add_test(NAME systemd_start COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/systemd_start_test.sh ${PROJECT_BINARY_DIR}
                                       ${PROJECT_SOURCE_DIR})
@@ -73,4 +82,14 @@ if(UPWASH_BUILD_DDS)
                      ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR} ${case} ${domain})
     set_tests_properties(recorder_${case} PROPERTIES LABELS "dds;integration" TIMEOUT 200 RUN_SERIAL TRUE)
   endforeach()
+  # A formation next to participants of the other vendor's build with that vendor's default
+  # transports, started before it and while it runs (docs/DDS-NOTES.md, "Foreign participants");
+  # `dds`: from each build, so each vendor's formation meets the other vendor. Skipped (77)
+  # without the other build.
+  math(EXPR domain "${domain} + 1")
+  add_test(NAME distributed_foreign-participant
+           COMMAND ${PROJECT_SOURCE_DIR}/tests/netns-run ${CMAKE_CURRENT_SOURCE_DIR}/foreign_participant_test.sh
+                   ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR} ${domain})
+  set_tests_properties(distributed_foreign-participant PROPERTIES LABELS "dds;integration" TIMEOUT 300 RUN_SERIAL TRUE
+                                                                  SKIP_RETURN_CODE 77)
 endif()

@@ -6,6 +6,10 @@
 #   CASE: lockstep (4 s of the paper scenario) | lossy (2 s, 10 % of the UDP datagrams into every
 #         host dropped) | mixed (4 s, host c on the other DDS vendor's build, build/test-OTHER of
 #         the source tree; skipped, 77, without it); each must equal the in-process run byte for byte.
+#   wall: the wall clock at 1 kHz, 16 s, with 5 % of the UDP datagrams into every host dropped and
+#         each delayed 2 ms (hosts_delay: needs UPWASH_TEST_DELAY); every follower must converge,
+#         and measure most ticks (docs/PROTOCOL.md, "Late data": replies measured when they come,
+#         the leader dead-reckoned at the wake shard, commands older than max_age_s dropped).
 set -uo pipefail
 build="$1"; src="$2"; case_name="$3"; domain="$4"
 source "$src/tests/integration/hosts.sh"
@@ -19,9 +23,11 @@ check() {  # check NAME COMMAND...: passes when COMMAND succeeds
 }
 
 declare -A launcher=([a]="$launch" [b]="$launch" [c]="$launch")
+clock=lockstep; delay_ms=0
 case "$case_name" in
   lockstep) duration=4; loss=0 ;;
   lossy) duration=2; loss=10 ;;
+  wall) duration=16; loss=5; delay_ms=2; clock=wall ;;
   mixed)
     duration=4; loss=0
     source "$src/tests/integration/other_build.sh"
@@ -30,7 +36,7 @@ case "$case_name" in
     echo "host c on $other, hosts a and b on $own" ;;
   *) echo "hosts_run_test.sh: unknown case $case_name" >&2; exit 2 ;;
 esac
-sed -e "s/^duration_s: .*/duration_s: $duration/" -e "s/^clock: .*/clock: lockstep/" \
+sed -e "s/^duration_s: .*/duration_s: $duration/" -e "s/^clock: .*/clock: $clock/" \
   "$src/deploy/scenarios/paper-3uav.yaml" > "$tmp/scenario.yaml"
 run_id="$(od -An -N6 -tx1 /dev/urandom | tr -d ' \n')"
 sed -e "s/^domain: .*/domain: $domain/" -e "s/^run_id: .*/run_id: $run_id/" \
@@ -39,6 +45,7 @@ sed -e "s/^domain: .*/domain: $domain/" -e "s/^run_id: .*/run_id: $run_id/" \
 hosts_up a=10.231.0.1 b=10.231.0.2 c=10.231.0.3
 trap 'hosts_down; rm -rf "$tmp"' EXIT
 [ "$loss" -gt 0 ] && hosts_loss "$loss"
+[ "$delay_ms" -gt 0 ] && hosts_delay "$delay_ms" 0
 
 declare -A pid
 for h in a b c; do
@@ -52,9 +59,27 @@ for h in a b c; do
   [ "$rc" -eq 0 ] || tail -5 "$tmp/$h.stderr"
 done
 
-"$lab" sim --scenario "$tmp/scenario.yaml" --out "$tmp/lab" --no-plot > /dev/null
-check "across hosts: the run folder equals the in-process run" \
-  /usr/bin/python3 "$src/tests/integration/compare_runs.py" "$tmp/lab" "$tmp/a"
+if [ "$clock" = wall ]; then
+  # Not tick-for-tick comparable: every follower converges, and measured most of its ticks.
+  check "wall clock across lossy, delayed links: every follower converges" /usr/bin/python3 -c "
+import json; s=json.load(open('$tmp/a/summary.json'))
+bad={k: (v['final_error_b'], v['t_converge_s']) for k, v in s['followers'].items() if not v['converged']}
+assert not bad, bad"
+  for h in b c; do
+    line=$(grep -h "ticks measured" "$tmp/$h/logs/"uav_*.log)
+    echo "host $h: $line"
+    [[ "$line" =~ ([0-9]+)\ of\ ([0-9]+)\ ticks\ measured ]] || BASH_REMATCH=(x 0 1)
+    check "host $h: the follower measured over half of its ticks" test $((2 * BASH_REMATCH[1])) -gt "${BASH_REMATCH[2]}"
+    line=$(grep -h "answers, " "$tmp/$h/logs/"wake_*.log)
+    echo "host $h: $line"
+    [[ "$line" =~ ([0-9]+)\ answers,\ ([0-9]+)\ of\ them ]] || BASH_REMATCH=(x 0 0)
+    check "host $h: the shard dead-reckoned the delayed leader" test "${BASH_REMATCH[2]}" -gt 0
+  done
+else
+  "$lab" sim --scenario "$tmp/scenario.yaml" --out "$tmp/lab" --no-plot > /dev/null
+  check "across hosts: the run folder equals the in-process run" \
+    /usr/bin/python3 "$src/tests/integration/compare_runs.py" "$tmp/lab" "$tmp/a"
+fi
 check "across hosts: summary.json lists all 9 processes with their hosts" /usr/bin/python3 -c "
 import json; s=json.load(open('$tmp/a/summary.json')); p={x['name']: x for x in s['processes']}
 assert len(p)==9 and s['run_id']=='$run_id', s['processes']

@@ -21,6 +21,23 @@ check "a new run never resumes" bash -c "[[ '$other' != *--resume* && '$other' =
 rm -rf "$tmp/run"/*
 check "a stopped unit (runtime directory gone) starts afresh" bash -c "[[ \$('$start' upwash-uav --id f1) != *--resume* ]]"
 check "no run id: refused" bash -c "! UPWASH_RUN_ID= '$start' upwash-uav --id f1 2>/dev/null"
+# A Cyclone DDS program (its --version says so) needs a configuration without multicast locators.
+# shellcheck disable=SC2016  # the fake program's own $1 and $*
+printf '#!/bin/sh\n[ "$1" = --version ] && echo "DDS vendor: cyclonedds 0.10.2" || echo "$*"\n' > "$tmp/bin/upwash-esc"
+chmod +x "$tmp/bin/upwash-esc"
+cyclone_rc() {  # cyclone_rc [URI]: upwash-start's exit code for that program, CYCLONEDDS_URI=URI (or unset)
+  if [ $# -eq 0 ]; then (unset CYCLONEDDS_URI; "$start" upwash-esc --id f1); else CYCLONEDDS_URI="$1" "$start" upwash-esc --id f1; fi \
+    > /dev/null 2>&1
+  echo $?
+}
+shipped="file://$src/deploy/dds/cyclonedds-loopback.xml"
+check "Cyclone program, no CYCLONEDDS_URI: refused, exit 2" test "$(cyclone_rc)" -eq 2
+check "Cyclone program, the shipped loopback profile: started" test "$(cyclone_rc "$shipped")" -eq 0
+check "Cyclone program, AllowMulticast spdp inline: started" \
+  test "$(cyclone_rc "<General><AllowMulticast>spdp</AllowMulticast></General>")" -eq 0
+check "Cyclone program, multicast allowed last: refused" \
+  test "$(cyclone_rc "$shipped,<General><AllowMulticast>true</AllowMulticast></General>")" -eq 2
+check "Cyclone program, a profile without AllowMulticast: refused" test "$(cyclone_rc "<Tracing/>")" -eq 2
 # Every unit's ExecStart names a program that exists and flags that its --help lists (a flag
 # it does not know would make it exit 2 at every start).
 for unit in "$src"/deploy/systemd/*.service; do

@@ -140,6 +140,10 @@ const params::Table<RecoveryPolicy>& recovery_table() {
                 "the stand-off station: this far outboard of where the follower is, same height, inside its envelope"),
       R::number("stand_off_rate_mps", &P::stand_off_rate_mps, "m/s", Bound::Positive,
                 "how fast the commanded offset moves to the station and back (rejoin)"),
+      R::number("max_age_s", &P::max_age_s, "s", Bound::Positive,
+                "wall clock: the oldest input used, counted from the tick it belongs to: a drag reply or ESC command "
+                "older on arrival is dropped (counted); the wake shard dead-reckons another aircraft from a Pose "
+                "this old at most"),
   });
   return table;
 }
@@ -451,6 +455,11 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& source)
   recovery_table().read(sc.recovery, recovery);
   if (!(sc.recovery.hold_after_s < sc.recovery.stand_off_after_s))
     recovery.fail("stand_off_after_s", "must be longer than hold_after_s");
+  if (!(sc.recovery.max_age_s < sc.recovery.hold_after_s))
+    recovery.fail("max_age_s", "must be shorter than hold_after_s");
+  if (sc.recovery.max_age_s > static_cast<double>(kMaxAgeTicks) * sc.dt_s)
+    recovery.fail("max_age_s", "must be at most " + std::to_string(kMaxAgeTicks) + " ticks (dt_s x " +
+                                   std::to_string(kMaxAgeTicks) + ")");
   recovery.finish();
 
   read_leaders(sc, top);

@@ -19,8 +19,11 @@ namespace {
 // MaxAutoParticipantIndex, whose default of 9 allows only about 10 processes
 // per host and domain. 119 keeps every port below the next domain's range
 // (7400 + 250 d + 11 + 2 * 119 < 7400 + 250 (d + 1)).
+// AllowMulticast spdp: multicast for discovery only, so that our readers announce unicast
+// locators only; Fast DDS 2.9.1 aborts when two or more matching readers share a multicast data
+// locator (docs/DDS-NOTES.md, "Foreign participants": 3 of 3 with multicast data, 0 of 3 with spdp).
 constexpr const char* kDefaultConfig =
-    "<CycloneDDS><Domain id=\"any\"><Discovery>"
+    "<CycloneDDS><Domain id=\"any\"><General><AllowMulticast>spdp</AllowMulticast></General><Discovery>"
     "<ParticipantIndex>auto</ParticipantIndex>"
     "<MaxAutoParticipantIndex>119</MaxAutoParticipantIndex>"
     "</Discovery></Domain></CycloneDDS>";

@@ -48,6 +48,8 @@ aero::AircraftPose from_message(const dds::Pose& msg) {
   return {Eigen::Vector3d(msg.x_m, msg.y_m, msg.z_m), msg.yaw_rad};
 }
 
+Eigen::Vector3d velocity_from_message(const dds::Pose& msg) { return {msg.vx_mps, msg.vy_mps, msg.vz_mps}; }
+
 void to_message(const aero::AircraftPose& pose, dds::DragRequest& msg) {
   msg.x_m = pose.position_m.x();
   msg.y_m = pose.position_m.y();

@@ -81,3 +81,46 @@ TEST_F(SelectDdsProfile, AMissingShippedProfileIsRefused) {
   EXPECT_THROW(select_dds_profile("", data_), upwash::program::MissingData);
   EXPECT_EQ(variable(), std::nullopt);
 }
+
+// A Cyclone DDS configuration in a run with Fast DDS processes must keep its participants free of
+// multicast locators (docs/DDS-NOTES.md, "Foreign participants"): the last AllowMulticast wins.
+using upwash::launch::cyclone_multicast_problem;
+
+TEST(CycloneMulticastProblem, TheShippedProfileHasNone) {
+  const std::string shipped = std::string("file://") + UPWASH_SOURCE_DIR + "/deploy/dds/cyclonedds-loopback.xml";
+  EXPECT_EQ(cyclone_multicast_problem(shipped), "");
+  EXPECT_EQ(cyclone_multicast_problem(std::string(UPWASH_SOURCE_DIR) + "/deploy/dds/cyclonedds-loopback.xml"), "");
+}
+
+TEST(CycloneMulticastProblem, FalseOrSpdpOnly) {
+  EXPECT_EQ(cyclone_multicast_problem("<General><AllowMulticast>false</AllowMulticast></General>"), "");
+  EXPECT_EQ(cyclone_multicast_problem("<General><allowmulticast> SPDP </></General>"), "");
+  EXPECT_NE(cyclone_multicast_problem("<General><AllowMulticast>spdp,asm</AllowMulticast></General>"), "");
+  EXPECT_NE(cyclone_multicast_problem("<General><AllowMulticast>default</AllowMulticast></General>"), "");
+  EXPECT_NE(cyclone_multicast_problem("<Tracing><Category>discovery</Category></Tracing>"), "");  // the default: on
+  EXPECT_NE(cyclone_multicast_problem(""), "");
+}
+
+TEST(CycloneMulticastProblem, TheLastItemWins) {
+  const std::string shipped = std::string("file://") + UPWASH_SOURCE_DIR + "/deploy/dds/cyclonedds-loopback.xml";
+  EXPECT_NE(cyclone_multicast_problem(shipped + ",<General><AllowMulticast>true</AllowMulticast></General>"), "");
+  EXPECT_EQ(cyclone_multicast_problem("<General><AllowMulticast>true</AllowMulticast></General>, " + shipped), "");
+}
+
+TEST(CycloneMulticastProblem, AFileThatDoesNotOpenIsAProblem) {
+  EXPECT_NE(cyclone_multicast_problem("file:///nonexistent/upwash-cyclone.xml"), "");
+}
+
+TEST(MixedVendorRefusal, NoneAndAnUnsetOrMulticastCycloneConfigurationAreRefused) {
+  const char* saved = std::getenv("CYCLONEDDS_URI");
+  const std::optional<std::string> restore = saved ? std::optional<std::string>(saved) : std::nullopt;
+  const std::string shipped = std::string("file://") + UPWASH_SOURCE_DIR + "/deploy/dds/cyclonedds-loopback.xml";
+  setenv("CYCLONEDDS_URI", shipped.c_str(), 1);
+  EXPECT_EQ(upwash::launch::mixed_vendor_refusal(""), "");
+  EXPECT_NE(upwash::launch::mixed_vendor_refusal("none"), "");
+  setenv("CYCLONEDDS_URI", "<Discovery><ParticipantIndex>auto</ParticipantIndex></Discovery>", 1);
+  EXPECT_NE(upwash::launch::mixed_vendor_refusal(""), "");
+  unsetenv("CYCLONEDDS_URI");
+  EXPECT_NE(upwash::launch::mixed_vendor_refusal(""), "");
+  if (restore) setenv("CYCLONEDDS_URI", restore->c_str(), 1);
+}

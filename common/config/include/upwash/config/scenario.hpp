@@ -45,7 +45,14 @@ struct RecoveryPolicy {
   double stand_off_after_s = 2.0;    ///< still nothing (or no Pose of the followed aircraft): stand off [s]
   double stand_off_outboard_b = 1.0;  ///< the station, outboard of where the follower is [b]
   double stand_off_rate_mps = 2.0;    ///< speed of the commanded offset in stand-off and rejoin [m/s]
+  /// Wall clock: the oldest drag reply, ESC command or (at the wake shard) other aircraft's Pose
+  /// used, counted from the tick it belongs to (docs/PROTOCOL.md, "Late data") [s].
+  double max_age_s = 0.025;
 };
+
+/// recovery.max_age_s is at most this many ticks: the windows that hold late data (the follower's
+/// outstanding requests, the recorder's stale window) are sized by it.
+inline constexpr std::uint64_t kMaxAgeTicks = 256;
 
 /// A leader: an aircraft that flies its own path.
 struct LeaderSpec {

@@ -21,8 +21,10 @@ void to_message(const aero::AircraftParams& aircraft, dds::AircraftInfo& msg);
 
 /// Pose's position, yaw and velocity [m/s] (world frame).
 void to_message(const aero::AircraftPose& pose, const Eigen::Vector3d& velocity_mps, dds::Pose& msg);
-/// Where a Pose puts its aircraft (its velocity is for the record only).
+/// Where a Pose puts its aircraft.
 [[nodiscard]] aero::AircraftPose from_message(const dds::Pose& msg);
+/// How a Pose says its aircraft moves (world frame) [m/s]: for dead reckoning to a later tick.
+[[nodiscard]] Eigen::Vector3d velocity_from_message(const dds::Pose& msg);
 
 /// DragRequest's pose of the asking follower (world frame).
 void to_message(const aero::AircraftPose& pose, dds::DragRequest& msg);
