@@ -4,6 +4,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <cctype>
 #include <climits>
 #include <cstdio>
 #include <cmath>
@@ -86,8 +87,15 @@ class Section : public params::Source {
 };
 
 /// Ids name DDS topics' keys and process names.
+// An id names partitions (upwash.aircraft.ID), journal and log files and CSV cells, so it is a
+// plain word: a control character, a NUL, a comma, '/', '*' or a space would break one of those
+// (the scenario fuzzer found an id with \x01 and a NUL that did not survive the resolved file).
 std::string id_reason(const std::string& id) {
-  return id.empty() || id.size() > 31 ? "must be 1 to 31 characters" : "";
+  if (id.empty() || id.size() > 31) return "must be 1 to 31 characters";
+  for (const char c : id)
+    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_' && c != '-')
+      return "must be letters, digits, '_' or '-' only";
+  return "";
 }
 
 const params::Table<flight::SecondOrderParams>& second_order_table() {
