@@ -75,7 +75,11 @@ class Section : public params::Source {
   void finish() const override {
     if (!node_ || !node_.IsMap()) return;
     for (const auto& kv : node_) {
-      const std::string k = kv.first.as<std::string>();
+      // A complex key (`? [a, b]`, `? {a: 1}`) is no word: yaml-cpp would throw on reading it as
+      // one (the scenario fuzzer found that ending the program with an uncaught exception).
+      if (!kv.first.IsScalar())
+        fail("(line " + std::to_string(kv.first.Mark().line + 1) + ")", "a key must be a plain word");
+      const std::string k = kv.first.Scalar();
       if (!seen_.count(k)) fail(k, "unknown key");
     }
   }
