@@ -187,7 +187,7 @@ std::string cyclone_multicast_problem(std::string_view uri) {
   for (const std::string& text : *texts)
     for (auto it = std::sregex_iterator(text.begin(), text.end(), element); it != std::sregex_iterator(); ++it)
       value = (*it)[1].str();
-  if (!value) return "it does not set General/AllowMulticast (Cyclone's default allows multicast)";
+  if (!value) return "";  // upwash's Cyclone backend defaults to spdp (common/dds/cyclonedds/participant.cpp)
   // A set of words: false, spdp, asm, ssm, true, or default.
   std::string words;
   for (char c : *value) words += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
@@ -213,8 +213,7 @@ std::string mixed_vendor_refusal(const std::string& profile) {
     if (v.vendor != "cyclonedds") continue;
     const std::string variable(v.variable);
     const char* value = std::getenv(variable.c_str());
-    if (value == nullptr || *value == '\0')
-      return variable + " is unset, so the Cyclone DDS processes would announce multicast locators" + why;
+    if (value == nullptr || *value == '\0') continue;  // the backend's default: spdp
     const std::string problem = cyclone_multicast_problem(value);
     if (!problem.empty()) return variable + "=" + value + ": " + problem + why;
   }

@@ -22,7 +22,8 @@ void select_dds_profile(const std::string& profile, const std::filesystem::path&
 /// Why the Cyclone DDS configuration `uri` (a CYCLONEDDS_URI value: XML fragments and files, plain
 /// paths or file:// URIs, comma-separated, a later one overriding an earlier one) may let its
 /// participants announce multicast locators; "" when its last General/AllowMulticast is false or
-/// spdp (multicast for participant discovery at most: every announced locator is unicast). A
+/// spdp (multicast for participant discovery at most: every announced locator is unicast), or
+/// when it sets none (upwash's Cyclone backend then applies its default, spdp). A
 /// formation with Fast DDS 2.9.1 processes needs that of every Cyclone participant that matches
 /// them: Fast DDS aborts when readers of several Cyclone participants share a multicast locator
 /// (docs/DDS-NOTES.md, "Foreign participants").
@@ -31,7 +32,9 @@ std::string cyclone_multicast_problem(std::string_view uri);
 /// For a run whose processes come from both vendors' builds, after select_dds_profile(profile,
 /// ...): "" when the DDS setup its processes inherit keeps every Cyclone participant free of
 /// multicast locators (the shipped loopback profile does), else why upwash-launch refuses it
-/// (`--profile none`, or a Cyclone configuration that allows multicast).
+/// (`--profile none`, or a Cyclone configuration that allows multicast data). `--profile none` is
+/// refused as measured (2 of 2 mixed runs aborted) before the Cyclone backend defaulted to spdp;
+/// not measured since.
 std::string mixed_vendor_refusal(const std::string& profile);
 
 /// The network of a deployment as one host sees it.

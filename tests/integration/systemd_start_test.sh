@@ -31,13 +31,15 @@ cyclone_rc() {  # cyclone_rc [URI]: upwash-start's exit code for that program, C
   echo $?
 }
 shipped="file://$src/deploy/dds/cyclonedds-loopback.xml"
-check "Cyclone program, no CYCLONEDDS_URI: refused, exit 2" test "$(cyclone_rc)" -eq 2
+check "Cyclone program, no CYCLONEDDS_URI (the backend's spdp): started" test "$(cyclone_rc)" -eq 0
 check "Cyclone program, the shipped loopback profile: started" test "$(cyclone_rc "$shipped")" -eq 0
 check "Cyclone program, AllowMulticast spdp inline: started" \
   test "$(cyclone_rc "<General><AllowMulticast>spdp</AllowMulticast></General>")" -eq 0
 check "Cyclone program, multicast allowed last: refused" \
   test "$(cyclone_rc "$shipped,<General><AllowMulticast>true</AllowMulticast></General>")" -eq 2
-check "Cyclone program, a profile without AllowMulticast: refused" test "$(cyclone_rc "<Tracing/>")" -eq 2
+check "Cyclone program, a profile without AllowMulticast: started" test "$(cyclone_rc "<Tracing/>")" -eq 0
+check "Cyclone program, AllowMulticast default: refused, exit 2" \
+  test "$(cyclone_rc "<General><AllowMulticast>default</AllowMulticast></General>")" -eq 2
 # Every unit's ExecStart names a program that exists and flags that its --help lists (a flag
 # it does not know would make it exit 2 at every start).
 for unit in "$src"/deploy/systemd/*.service; do

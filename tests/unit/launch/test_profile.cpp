@@ -97,8 +97,9 @@ TEST(CycloneMulticastProblem, FalseOrSpdpOnly) {
   EXPECT_EQ(cyclone_multicast_problem("<General><allowmulticast> SPDP </></General>"), "");
   EXPECT_NE(cyclone_multicast_problem("<General><AllowMulticast>spdp,asm</AllowMulticast></General>"), "");
   EXPECT_NE(cyclone_multicast_problem("<General><AllowMulticast>default</AllowMulticast></General>"), "");
-  EXPECT_NE(cyclone_multicast_problem("<Tracing><Category>discovery</Category></Tracing>"), "");  // the default: on
-  EXPECT_NE(cyclone_multicast_problem(""), "");
+  // Not set: upwash's Cyclone backend applies spdp before the user's configuration.
+  EXPECT_EQ(cyclone_multicast_problem("<Tracing><Category>discovery</Category></Tracing>"), "");
+  EXPECT_EQ(cyclone_multicast_problem(""), "");
 }
 
 TEST(CycloneMulticastProblem, TheLastItemWins) {
@@ -111,16 +112,18 @@ TEST(CycloneMulticastProblem, AFileThatDoesNotOpenIsAProblem) {
   EXPECT_NE(cyclone_multicast_problem("file:///nonexistent/upwash-cyclone.xml"), "");
 }
 
-TEST(MixedVendorRefusal, NoneAndAnUnsetOrMulticastCycloneConfigurationAreRefused) {
+TEST(MixedVendorRefusal, NoneAndAMulticastCycloneConfigurationAreRefused) {
   const char* saved = std::getenv("CYCLONEDDS_URI");
   const std::optional<std::string> restore = saved ? std::optional<std::string>(saved) : std::nullopt;
   const std::string shipped = std::string("file://") + UPWASH_SOURCE_DIR + "/deploy/dds/cyclonedds-loopback.xml";
   setenv("CYCLONEDDS_URI", shipped.c_str(), 1);
   EXPECT_EQ(upwash::launch::mixed_vendor_refusal(""), "");
   EXPECT_NE(upwash::launch::mixed_vendor_refusal("none"), "");
+  setenv("CYCLONEDDS_URI", "<General><AllowMulticast>default</AllowMulticast></General>", 1);
+  EXPECT_NE(upwash::launch::mixed_vendor_refusal(""), "");
   setenv("CYCLONEDDS_URI", "<Discovery><ParticipantIndex>auto</ParticipantIndex></Discovery>", 1);
-  EXPECT_NE(upwash::launch::mixed_vendor_refusal(""), "");
+  EXPECT_EQ(upwash::launch::mixed_vendor_refusal(""), "");  // the backend's default, spdp
   unsetenv("CYCLONEDDS_URI");
-  EXPECT_NE(upwash::launch::mixed_vendor_refusal(""), "");
+  EXPECT_EQ(upwash::launch::mixed_vendor_refusal(""), "");
   if (restore) setenv("CYCLONEDDS_URI", restore->c_str(), 1);
 }
